@@ -16,33 +16,59 @@ _REQUIRED = ("id", "figure", "statement", "source")
 
 
 @dataclass(frozen=True)
+class Control:
+    """A negative control of a claim: a plausible wrong reading under which the claim must fail.
+
+    ``overrides`` are Hydra overrides applied on top of each of the claim's experiments (as on the
+    command line); ``why`` says in one line which reading it stands for."""
+
+    id: str
+    overrides: tuple[str, ...]
+    why: str
+
+
+@dataclass(frozen=True)
 class Claim:
-    """One claim as declared in claims.yaml."""
+    """One claim as declared in claims.yaml (DESIGN.md, "Claims")."""
 
     id: str
     figure: str
     statement: str
     source: str
+    experiments: tuple[str, ...] = ()  # the experiments the metric reads, named explicitly
     metric: str | None = None
     args: dict[str, Any] = field(default_factory=dict)
     paper: Any = None
     unit: str = ""
     tolerance: dict[str, Any] = field(default_factory=dict)
+    kind: str = "reproduction"  # or "check": true by construction of our inputs, or a numerics check
+    controls: tuple[Control, ...] = ()
     status: str | None = None  # "not-reproducible" for claims the simulation cannot test
     reason: str = ""
     note: str = ""  # shown in the report (the cause, when the claim fails)
 
-    @property
-    def experiments(self) -> list[str]:
-        """The experiments the metric reads (from its arguments)."""
-        names: list[str] = []
-        for key in ("experiment", "numerator", "denominator", "a", "b", "experiments"):
-            value = self.args.get(key)
-            if isinstance(value, str):
-                names.append(value)
-            elif isinstance(value, (list, tuple)):  # a claim over several runs (a sweep of a paper)
-                names.extend(v for v in value if isinstance(v, str))
-        return names
+
+KINDS = ("reproduction", "check")
+
+
+def _controls(path: Path, cid: str, items: Any) -> tuple[Control, ...]:
+    if items is None:
+        return ()
+    if not isinstance(items, list):
+        raise ValueError(f"{path}: claim {cid!r}: controls must be a list of {{id, overrides, why}}")
+    out = []
+    for item in items:
+        if not isinstance(item, dict) or set(item) - {"id", "overrides", "why"} or "id" not in item:
+            raise ValueError(f"{path}: claim {cid!r}: a control is {{id, overrides, why}}, got {item!r}")
+        overrides = item.get("overrides") or []
+        if not isinstance(overrides, list) or not overrides or not all(isinstance(o, str) for o in overrides):
+            raise ValueError(f"{path}: claim {cid!r}: control {item['id']!r} needs a non-empty list of "
+                             "override strings")
+        out.append(Control(str(item["id"]), tuple(overrides), str(item.get("why", ""))))
+    ids = [c.id for c in out]
+    if len(set(ids)) != len(ids):
+        raise ValueError(f"{path}: claim {cid!r}: duplicate control ids")
+    return tuple(out)
 
 
 def load_claims(path: Path) -> list[Claim]:
@@ -53,12 +79,19 @@ def load_claims(path: Path) -> list[Claim]:
         missing = [k for k in _REQUIRED if k not in item]
         if missing:
             raise ValueError(f"{path}: claim #{i + 1} lacks {missing}")
+        cid = item["id"]
         if item.get("status") != "not-reproducible" and not item.get("metric"):
-            raise ValueError(f"{path}: claim {item['id']!r} needs a metric or status: not-reproducible")
+            raise ValueError(f"{path}: claim {cid!r} needs a metric or status: not-reproducible")
         unknown = set(item) - {f.name for f in fields(Claim)}
         if unknown:
-            raise ValueError(f"{path}: claim {item['id']!r} has unknown fields {sorted(unknown)}")
-        claims.append(Claim(**item))
+            raise ValueError(f"{path}: claim {cid!r} has unknown fields {sorted(unknown)}")
+        if item.get("kind", "reproduction") not in KINDS:
+            raise ValueError(f"{path}: claim {cid!r}: kind must be one of {KINDS}, got {item['kind']!r}")
+        experiments = item.get("experiments", [])
+        if not isinstance(experiments, list) or not all(isinstance(e, str) for e in experiments):
+            raise ValueError(f"{path}: claim {cid!r}: experiments must be a list of experiment ids")
+        claims.append(Claim(**{**item, "experiments": tuple(experiments),
+                               "controls": _controls(path, cid, item.get("controls"))}))
     ids = [c.id for c in claims]
     if len(set(ids)) != len(ids):
         raise ValueError(f"{path}: duplicate claim ids")

@@ -22,7 +22,8 @@ from omegaconf import DictConfig, open_dict
 from repro import report
 from repro.config.schema import register
 from repro.cache import ResultCache
-from repro.runner import UserError, plan, run_cached
+from repro.errors import UserError
+from repro.runner import plan, run_cached
 from repro.sweep import RESULTS_POINTER
 
 CONF_DIR = Path(__file__).resolve().parents[1] / "conf"

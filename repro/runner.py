@@ -21,15 +21,12 @@ from omegaconf import DictConfig, OmegaConf
 from omegaconf.errors import OmegaConfBaseException
 
 from repro.cache import CacheKey, ResultCache
+from repro.errors import UserError
 from repro.experiments import build, kind_function
 from repro.results import Result
 
 #: command-line keys that select what to run or where to write, not what an experiment is
 _RUN_KEYS = ("experiment", "results_dir", "cache", "cache_dir")
-
-
-class UserError(Exception):
-    """Bad input: the message says what is wrong and what exists; no traceback is shown."""
 
 
 def override_key(override: str) -> str:

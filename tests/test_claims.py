@@ -125,11 +125,12 @@ def test_paper_claim_tolerances_are_usable() -> None:
 
 
 def test_paper_claim_experiments() -> None:
-    """Claim.experiments reads the experiment names from the metric arguments."""
+    """Claim.experiments are the ones claims.yaml names (signal lists are not experiments)."""
     by_id = {c.id: c for c in load_claims(CLAIMS)}
-    assert by_id["fig3_error_max"].experiments == ["fig3"]
-    assert by_id["fig5_rk_does_not_improve"].experiments == ["fig5", "fig3"]
-    assert by_id["fig6_like_fig4"].experiments == ["fig6", "fig4"]
+    assert by_id["fig3_error_max"].experiments == ("fig3",)
+    assert by_id["fig5_rk_does_not_improve"].experiments == ("fig5", "fig3")
+    assert by_id["fig6_like_fig4"].experiments == ("fig6", "fig4")
+    assert by_id["fig4_y_over_x_error"].experiments == ("fig4",)
 
 
 def claim_item(**overrides: Any) -> dict[str, Any]:
@@ -265,8 +266,11 @@ def test_evaluate_paper_claim_on_hand_made_result() -> None:
     assert evaluate(claim, {"fig3": fig3_result(0.010)})["status"] == "fail"
 
 
-def test_claim_over_several_experiments_names_them_all() -> None:
-    """A list-valued ``experiments`` argument (a claim over a sweep inside a paper) counts every run."""
-    claim = Claim(id="c", figure="f", statement="s", source="x", metric="m",
-                  args={"experiments": ["k10", "k100"], "experiment": "fig5"})
-    assert claim.experiments == ["fig5", "k10", "k100"]
+def test_claims_name_their_experiments(tmp_path: Path) -> None:
+    """experiments is read from claims.yaml as given; a non-list is refused."""
+    path = tmp_path / "claims.yaml"
+    path.write_text(yaml.safe_dump([claim_item(experiments=["fig3", "fig4"])]))
+    assert load_claims(path)[0].experiments == ("fig3", "fig4")
+    path.write_text(yaml.safe_dump([claim_item(experiments="fig3")]))
+    with pytest.raises(ValueError, match="experiments must be a list"):
+        load_claims(path)

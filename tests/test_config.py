@@ -13,7 +13,8 @@ from omegaconf.errors import OmegaConfBaseException
 from repro.cli import CONF_DIR
 from repro.config.schema import register
 from repro.experiments import build
-from repro.runner import UserError, merge_overrides, plan, user_overrides
+from repro.errors import UserError
+from repro.runner import merge_overrides, plan, user_overrides
 
 
 @pytest.fixture(autouse=True)

@@ -90,6 +90,8 @@ class PaperConf:
     citation: str = ""
     experiments: dict[str, ExperimentConf] = field(default_factory=dict)
     figures: dict[str, Any] = field(default_factory=dict)
+    #: unprinted or ambiguous inputs (DESIGN.md, "Assumptions"): id -> {text, reading, why, alternatives}
+    assumptions: dict[str, Any] = field(default_factory=dict)
 
 
 @dataclass
