@@ -10,6 +10,9 @@ experiment: null      # run one experiment (and the figures that use it); null =
 results_dir: results  # results/<paper key>/ is written here (in a multirun: inside each job's folder)
 cache: true           # reuse Results whose configuration, code and dependency versions are unchanged
 cache_dir: .repro-cache   # the content-addressed cache (share it between jobs of a sweep)
+sensitivity: false    # also rerun every claim under each declared alternative reading (SENSITIVITY.md)
+jobs: 0               # experiments run in parallel processes (0: one per core, 1: in this process)
+max_samples: 2000000  # refuse an experiment of more samples (sim.duration / integrator.dt) before any work
 
 hydra:
   run:

@@ -1,4 +1,7 @@
-"""The ``repro`` command: compose the paper's config, run its experiments, write its report.
+"""The ``repro`` command: compose the paper's config, plan (check everything), run, report.
+
+Plan, run and report meet only here: the plan (repro.plan) checks every input and lists the runs, the
+runner (repro.runner) turns them into Results, the report (repro.report) reads the plan and the Results.
 
     repro paper=veldpaus1996                 # everything of one paper -> results/veldpaus1996/
     repro paper=veldpaus1996 experiment=fig4 # one experiment and the figures that use it
@@ -20,10 +23,12 @@ from hydra.types import RunMode
 from omegaconf import DictConfig, open_dict
 
 from repro import report
-from repro.config.schema import register
 from repro.cache import ResultCache
+from repro.config.schema import register
 from repro.errors import UserError
-from repro.runner import plan, run_cached
+from repro.plan import make_plan
+from repro.results import Result
+from repro.runner import execute
 from repro.sweep import RESULTS_POINTER
 
 CONF_DIR = Path(__file__).resolve().parents[1] / "conf"
@@ -60,38 +65,42 @@ def papers() -> list[str]:
 
 
 def run_paper(cfg: DictConfig, task: list[str]) -> report.Outcome:
-    """Plan, run (or take from the cache) and report one paper."""
-    planned = plan(cfg, task)
-    _log(f"{cfg.paper.key}: {len(planned)} experiment(s): {', '.join(p.name for p in planned)}")
+    """Plan (every check), run (or take from the cache) and report one paper."""
+    planned = make_plan(cfg, task)
+    roles = {r: sum(run.role == r for run in planned.compute) for r in ("experiment", "control", "alternative")}
+    _log(f"{planned.key}: {len(planned.selected)} experiment(s), {roles['control']} control run(s)"
+         + (f", {roles['alternative']} alternative run(s)" if planned.sensitivity else ""))
     cache = ResultCache(Path(str(cfg.cache_dir))) if cfg.cache else None
-    fresh, sources = {}, {}
     progress = Progress()
-    for i, item in enumerate(planned, 1):
-        res, source = run_cached(item, cache, str(cfg.paper.key), progress)
+
+    def done(run_id: str, res: Result, source: str, count: int, total: int) -> None:
         progress.clear()
-        fresh[item.name], sources[item.name] = res, source
-        _log(f"  [{i}/{len(planned)}] {item.name}: {res.status} in {res.wall_s:.2f} s, {source}"
+        _log(f"  [{count}/{total}] {run_id}: {res.status} in {res.wall_s:.2f} s, {source}"
              + (f" ({res.message})" if res.message else ""))
+
+    ran = execute(planned, cache, int(cfg.jobs), progress, done)
+    progress.clear()
     command = "repro " + " ".join(shlex.quote(o) for o in task)
-    outcome = report.write(cfg, planned, fresh, command, sources)
-    counts = ", ".join(f"{n} {s}" for s, n in sorted(outcome.counts.items())) or "no claims"
-    _log(f"wrote {outcome.folder}/REPORT.md; claims: {counts}")
+    outcome = report.write(planned, {k: v.result for k, v in ran.items()},
+                           {k: v.source for k, v in ran.items()}, Path(str(cfg.results_dir)), command)
+    _log(f"wrote {outcome.folder}/REPORT.md; claims: {report.summary_line(outcome.counts)}")
     if outcome.claims_failed:
         _log(f"failing claims: {', '.join(outcome.claims_failed)} (causes in the report)")
     if outcome.experiments_not_ok:
-        _log(f"experiments not ok: {', '.join(outcome.experiments_not_ok)}")
+        _log(f"experiments not as declared: {', '.join(outcome.experiments_not_ok)}")
     if outcome.figures_failed:
         _log(f"figures not drawn: {', '.join(outcome.figures_failed)} (errors in the report)")
     return outcome
 
 
 def run_all(cfg: DictConfig, task: list[str]) -> int:
-    """Every paper in turn, then results/README.md; the worst exit status."""
+    """Every paper in turn (each plans before it runs), then results/README.md; the worst exit status."""
     if cfg.experiment is not None:
         raise UserError("experiment= names an experiment of one paper; use it with paper=<key>")
     keep = [o for o in task if not o.startswith("paper=")]
     settings = [f"results_dir={cfg.results_dir}", f"cache={str(bool(cfg.cache)).lower()}",
-                f"cache_dir={cfg.cache_dir}"]
+                f"cache_dir={cfg.cache_dir}", f"sensitivity={str(bool(cfg.sensitivity)).lower()}",
+                f"jobs={int(cfg.jobs)}", f"max_samples={int(cfg.max_samples)}"]
     codes = []
     for key in papers():
         paper_cfg = compose(config_name="config", overrides=[f"paper={key}", *keep, *settings])
@@ -113,6 +122,7 @@ def run(cfg: DictConfig) -> int:
         with open_dict(cfg):
             cfg.results_dir = str(Path(str(cfg.results_dir)) / str(hc.job.num) if given
                                   else job_dir / "results")
+            cfg.jobs = 1  # the launcher parallelises the jobs
         job_dir.mkdir(parents=True, exist_ok=True)
         (job_dir / RESULTS_POINTER).write_text(str(Path(str(cfg.results_dir)).resolve()) + "\n")
     if cfg.paper.key == "all":

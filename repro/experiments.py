@@ -1,15 +1,17 @@
-"""Experiment kinds: a composed experiment config in, a Result out.
+"""The generic experiment kind ``simulate``: a composed experiment config in, a Result out.
 
-``simulate`` runs a model under a controller with an integrator; ``reference_floquet`` is the Floquet
-analysis of the perfect-tracking reference equation (Veldpaus 1996, secs. 6-7). An experiment's ``kind``
-in the paper config names one of ``KINDS`` or, for a paper's own analysis, a function by dotted path
-(``repro.papers.<key>.<function>``) with the same signature.
+``simulate`` runs a model under a controller with an integrator (plant effects optional). A paper's own
+kinds live in ``repro.papers.<key>.kinds`` and are registered by short name (``repro.registry``).
+
+Every part is built by :func:`prepare`, which the plan stage also calls (through the kind's
+``declare``), so a bad value fails before any simulation, and the columns a run will carry are known
+from one evaluation at the initial state.
 """
 
 from __future__ import annotations
 
-import importlib
 import time
+from dataclasses import dataclass
 from typing import Any, Callable
 
 import numpy as np
@@ -17,12 +19,14 @@ import pandas as pd
 from hydra.utils import instantiate
 from omegaconf import DictConfig
 
-from repro.analysis.floquet import floquet, fundamental_matrix
-from repro.analysis.reference_equation import PerfectTrackingReference
-from repro.integrators.base import ProgressFn, Solution
+from repro.controllers.base import Controller
+from repro.integrators.base import Integrator, ProgressFn, Solution
+from repro.models.base import EndEffectorCoordinates, Model
 from repro.plant import PlantEffects
+from repro.registry import Declared, experiment_kind
 from repro.results import Result
 from repro.simulation import ClosedLoop
+from repro.trajectories.base import Trajectory
 
 
 def build(node: DictConfig, **objects: Any) -> Any:
@@ -33,7 +37,16 @@ def build(node: DictConfig, **objects: Any) -> Any:
     return instantiate(node, _convert_="all", _partial_=True)(**objects)
 
 
-def initial_motor_state(sim: DictConfig, model: Any, controller: Any) -> tuple[np.ndarray, np.ndarray]:
+def required(cfg: DictConfig, group: str) -> DictConfig:
+    """The config node of ``group``; ValueError naming the group when the experiment has none."""
+    node = cfg.get(group)
+    if node is None:
+        raise ValueError(f"{group} is required by this experiment kind (it was removed or never set)")
+    return node
+
+
+def initial_motor_state(sim: DictConfig, model: Model, controller: Controller
+                        ) -> tuple[np.ndarray, np.ndarray]:
     """(q0, q0') from ``sim.initial``: on the desired motion, or given in motor or end-effector terms."""
     t0 = float(sim.t0)
     if sim.initial == "desired":
@@ -42,21 +55,26 @@ def initial_motor_state(sim: DictConfig, model: Any, controller: Any) -> tuple[n
         raise ValueError(f"sim.initial must be 'desired' or 'given', got {sim.initial!r}")
     n = model.n
     if sim.p0 is not None:
+        if not isinstance(model, EndEffectorCoordinates):
+            raise ValueError(f"sim.p0: the model {type(model).__name__} has no end-effector coordinates; "
+                             "give sim.q0 (motor coordinates)")
         p0 = np.asarray(sim.p0, dtype=float)
         pd0 = np.zeros(n) if sim.pd0 is None else np.asarray(sim.pd0, dtype=float)
         if p0.shape != (n,) or pd0.shape != (n,):
-            raise ValueError(f"sim.p0 and sim.pd0 need {n} entries, got {list(p0)} and {list(pd0)}")
+            raise ValueError(f"sim.p0 and sim.pd0 need {n} entries, got {len(p0)} and {len(pd0)}")
         return model.from_end_effector(p0), model.psi_jacobian(p0) @ pd0
     if sim.q0 is None:
         raise ValueError("sim.initial = 'given' needs sim.q0 (motor coordinates) or sim.p0")
     q0 = np.asarray(sim.q0, dtype=float)
     qd0 = np.zeros(n) if sim.qd0 is None else np.asarray(sim.qd0, dtype=float)
     if q0.shape != (n,) or qd0.shape != (n,):
-        raise ValueError(f"sim.q0 and sim.qd0 need {n} entries, got {list(q0)} and {list(qd0)}")
+        raise ValueError(f"sim.q0 and sim.qd0 need {n} entries, got {len(q0)} and {len(qd0)}")
+    if not (np.all(np.isfinite(q0)) and np.all(np.isfinite(qd0))):
+        raise ValueError("sim.q0 and sim.qd0 must be finite")
     return q0, qd0
 
 
-def plant_effects(cfg: DictConfig, model: Any) -> PlantEffects | None:
+def plant_effects(cfg: DictConfig, model: Model) -> PlantEffects | None:
     """The experiment's plant effects (``cfg.plant``), checked against the model's sizes; None when the
     config has none."""
     node = cfg.get("plant")
@@ -67,7 +85,41 @@ def plant_effects(cfg: DictConfig, model: Any) -> PlantEffects | None:
     return plant
 
 
-def signals_frame(loop: ClosedLoop, trajectory: Any, sol: Solution) -> pd.DataFrame:
+@dataclass(frozen=True)
+class Prepared:
+    """Every built part of a closed-loop experiment and its initial state."""
+
+    model: Model
+    trajectory: Trajectory
+    controller: Controller
+    integrator: Integrator
+    loop: ClosedLoop
+    x0: np.ndarray
+    t0: float  # [s]
+    duration: float  # [s]
+
+
+def prepare(cfg: DictConfig) -> Prepared:
+    """Build model, trajectory, controller, integrator and plant effects and the initial state; a
+    ValueError names what is wrong."""
+    model = build(required(cfg, "model"))
+    trajectory = build(required(cfg, "trajectory"))
+    controller = build(required(cfg, "controller"), model=model, trajectory=trajectory)
+    integrator = build(required(cfg, "integrator"))
+    duration = float(cfg.sim.duration)
+    if not (np.isfinite(duration) and duration > 0):
+        raise ValueError(f"sim.duration must be finite and > 0, got {duration!r}")
+    if controller.needs_hold and not integrator.hold:
+        raise ValueError("the controller differentiates samples: it needs a sampled controller "
+                         "(integrator.hold=true)")
+    loop = ClosedLoop(model, controller, plant_effects(cfg, model))
+    q0, qd0 = initial_motor_state(cfg.sim, model, controller)
+    t0 = float(cfg.sim.t0)
+    return Prepared(model, trajectory, controller, integrator, loop, loop.initial_state(t0, q0, qd0), t0,
+                    duration)
+
+
+def signals_frame(loop: ClosedLoop, trajectory: Trajectory, sol: Solution) -> pd.DataFrame:
     """The logged time series of a run: states, inputs, outputs, desired outputs, errors, signals."""
     n, model, controller = loop.n, loop.model, loop.controller
     cols: dict[str, Any] = {"t": sol.t}
@@ -94,81 +146,45 @@ def signals_frame(loop: ClosedLoop, trajectory: Any, sol: Solution) -> pd.DataFr
 
 
 #: a paper's own signals of a closed-loop run: (loop, trajectory, solution) -> (columns, scalars)
-ExtraSignals = Callable[[ClosedLoop, Any, Solution], tuple[pd.DataFrame, dict[str, Any]]]
+ExtraSignals = Callable[[ClosedLoop, Trajectory, Solution], tuple[pd.DataFrame, dict[str, Any]]]
 
 
-def simulate(cfg: DictConfig, name: str, progress: ProgressFn | None = None,
-             extra: ExtraSignals | None = None) -> Result:
+def _frame(prep: Prepared, sol: Solution, extra: ExtraSignals | None) -> tuple[pd.DataFrame, dict[str, Any]]:
+    data = signals_frame(prep.loop, prep.trajectory, sol)
+    scalars: dict[str, Any] = {"n_evaluations": sol.n_evaluations, "duration": prep.duration}
+    if extra is not None:
+        columns, more = extra(prep.loop, prep.trajectory, sol)
+        data = pd.concat([data, columns.set_axis(data.index)], axis=1)
+        scalars.update(more)
+    return data, scalars
+
+
+def run_closed_loop(cfg: DictConfig, name: str, progress: ProgressFn | None = None,
+                    extra: ExtraSignals | None = None) -> Result:
     """Run the closed loop of ``cfg.model`` under ``cfg.controller`` with ``cfg.integrator``.
 
     ``extra`` (for a paper's own experiment kind) adds columns, one row per sample, and scalars computed
     from the run."""
     start = time.perf_counter()
-    model = build(cfg.model)
-    trajectory = build(cfg.trajectory)
-    controller = build(cfg.controller, model=model, trajectory=trajectory)
-    integrator = build(cfg.integrator)
-    duration = float(cfg.sim.duration)
-    if not (np.isfinite(duration) and duration > 0):
-        raise ValueError(f"sim.duration must be > 0, got {duration!r}")
-    if getattr(controller, "needs_hold", False) and not getattr(integrator, "hold", True):
-        raise ValueError("the controller differentiates samples: it needs a sampled controller "
-                         "(integrator.hold=true)")
-    plant = plant_effects(cfg, model)
-    loop = ClosedLoop(model, controller, plant)
-    q0, qd0 = initial_motor_state(cfg.sim, model, controller)
-    t0 = float(cfg.sim.t0)
-    sol = integrator.integrate(loop, loop.initial_state(t0, q0, qd0), t0, t0 + duration, progress)
-    data = signals_frame(loop, trajectory, sol)
-    scalars: dict[str, Any] = {"n_evaluations": sol.n_evaluations, "duration": duration}
-    if extra is not None:
-        columns, more = extra(loop, trajectory, sol)
-        data = pd.concat([data, columns.set_axis(data.index)], axis=1)
-        scalars.update(more)
+    prep = prepare(cfg)
+    sol = prep.integrator.integrate(prep.loop, prep.x0, prep.t0, prep.t0 + prep.duration, progress)
+    data, scalars = _frame(prep, sol, extra)
     return Result(name, data, scalars, sol.status, sol.message, time.perf_counter() - start,
-                  sol.t_end - t0)
+                  sol.t_end - prep.t0)
 
 
-def reference_floquet(cfg: DictConfig, name: str, progress: ProgressFn | None = None) -> Result:
-    """Monodromy of the reference equation linearised along the desired motion (eqs. 12-14).
-
-    Data: the eigenvalues of the fundamental matrix Phi(t, 0) over one period (their paths end at the
-    Floquet multipliers); scalars: the multipliers, their moduli, and the monodromy matrix.
-    """
-    start = time.perf_counter()
-    model = build(cfg.model)
-    trajectory = build(cfg.trajectory)
-    period = float(trajectory.period)
-    ref = PerfectTrackingReference(model, trajectory)
-    result = floquet(ref.jacobian, period)
-    t = np.linspace(0.0, period, 201)
-    phis = fundamental_matrix(ref.jacobian, t)
-    eig = np.array([np.sort_complex(np.linalg.eigvals(p)) for p in phis])
-    data = pd.DataFrame({"t": t, "mu1_re": eig[:, 0].real, "mu1_im": eig[:, 0].imag,
-                         "mu2_re": eig[:, 1].real, "mu2_im": eig[:, 1].imag})
-    mu = result.multipliers
-    scalars = {"period": period, "multipliers_re": mu.real.tolist(), "multipliers_im": mu.imag.tolist(),
-               "multipliers_abs": np.abs(mu).tolist(), "monodromy": result.monodromy.tolist(),
-               "stability": result.stability,
-               "det_monodromy": float(np.linalg.det(result.monodromy))}
-    return Result(name, data, scalars, "ok", "", time.perf_counter() - start, period)
+def declare_closed_loop(cfg: DictConfig, extra: ExtraSignals | None = None) -> Declared:
+    """What a closed-loop run of ``cfg`` will carry, from the signals at its initial state (every part
+    is built, so a bad value fails here)."""
+    prep = prepare(cfg)
+    u0 = prep.loop.control(prep.t0, prep.x0)
+    one = Solution(np.array([prep.t0]), prep.x0[None, :], np.asarray(u0, dtype=float)[None, :], "ok",
+                   prep.t0)
+    data, scalars = _frame(prep, one, extra)
+    return Declared(frozenset(data.columns), frozenset(scalars))
 
 
-KINDS: dict[str, Callable[[DictConfig, str, ProgressFn | None], Result]] = {
-    "simulate": simulate,
-    "reference_floquet": reference_floquet,
-}
-
-
-def kind_function(kind: str) -> Callable[[DictConfig, str, ProgressFn | None], Result]:
-    """The function of an experiment kind: a name of ``KINDS`` or a dotted path ``module.function``."""
-    if kind in KINDS:
-        return KINDS[kind]
-    module, _, name = kind.rpartition(".")
-    if module:
-        try:
-            return getattr(importlib.import_module(module), name)
-        except (ImportError, AttributeError):
-            pass
-    raise KeyError(f"unknown experiment kind {kind!r}; known: {', '.join(KINDS)} or a dotted path "
-                   "module.function")
+@experiment_kind("simulate", declare=declare_closed_loop)
+def simulate(cfg: DictConfig, name: str, progress: ProgressFn | None = None) -> Result:
+    """The closed loop of model, controller and integrator (:func:`run_closed_loop`)."""
+    return run_closed_loop(cfg, name, progress)

@@ -1,17 +1,21 @@
-"""Figures from Results: declared panels (time series, X-Y paths) and a few special kinds.
+"""Figures from Results: the generic figure kind ``panels`` (time series, X-Y paths).
 
 A figure declaration (paper config) names its experiments and its panels. A panel plots ``y`` signals
 against time (``kind: timeseries``, the default) or one signal against another (``kind: xy``), with
-dashed references (``ref``), a ``scale`` for the values, labels, and the paper's printed axis ranges
-(``paper_xlim``/``paper_ylim``): they are used when our data fit in them, and otherwise the axis scales
-to the data and the figure's notes say so.
+dashed references (``ref``), a ``scale`` for the values, labels, a log axis (``log: true``), and the
+paper's printed axis ranges (``paper_xlim``/``paper_ylim``). A panel reads the figure's first experiment,
+or overlays several runs (``runs: [ids]``, each labelled by its id; a grid's name stands for its runs).
+
+Printed ranges never flatten our data: the printed range is used as the axis only when our data fill a
+fair part of it (:data:`FILL`); otherwise the axis follows our data, the printed range is marked by
+dotted lines where it is in view, and the figure's notes say so. A paper's own figure kinds live in
+``repro.papers.<key>.figures``.
 """
 
 from __future__ import annotations
 
-import importlib
 from pathlib import Path
-from typing import Any, Callable, Mapping
+from typing import Any, Callable, Iterable, Mapping
 
 import matplotlib
 
@@ -19,6 +23,7 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
+from repro.registry import figure_kind  # noqa: E402
 from repro.results import Result  # noqa: E402
 
 _LABELS = {"x": "x", "y": "y", "x_d": "x_d", "y_d": "y_d", "e_x": "e_x = x_d - x",
@@ -34,59 +39,103 @@ def save_figure(fig: Any, spec: Mapping[str, Any], path: Path) -> None:
     plt.close(fig)
 
 
-def _fits(lo_hi: tuple[float, float], values: np.ndarray, margin: float = 0.05) -> bool:
-    """Do the values lie in the printed range, widened by ``margin`` of its span on each side?"""
-    finite = values[np.isfinite(values)]
-    pad = margin * (lo_hi[1] - lo_hi[0])
-    return finite.size == 0 or (finite.min() >= lo_hi[0] - pad and finite.max() <= lo_hi[1] + pad)
+#: the printed range is the axis only when our data span at least this fraction of it
+FILL = 0.25
+
+
+def _finite(values: np.ndarray) -> np.ndarray:
+    return values[np.isfinite(values)]
 
 
 def _apply_limits(ax: Any, axis: str, limits: Any, values: np.ndarray, notes: list[str],
                   where: str) -> None:
+    """The printed range as the axis when our data fill it; else our own scale with the range marked."""
     if limits is None:
         return
     lo, hi = float(limits[0]), float(limits[1])
-    if _fits((lo, hi), values):
-        pad = 0.05 * (hi - lo) if not _fits((lo, hi), values, 0.0) else 0.0
-        (ax.set_xlim if axis == "x" else ax.set_ylim)(lo - pad, hi + pad)
-        finite = values[np.isfinite(values)]
-        if finite.size and np.ptp(finite) < 0.1 * (hi - lo):
-            notes.append(f"{where}: the paper's printed {axis} axis [{lo:g}, {hi:g}] is kept; our data span "
-                         f"only [{finite.min():.3g}, {finite.max():.3g}]")
+    finite = _finite(values)
+    if finite.size == 0:
+        return
+    d_lo, d_hi = float(finite.min()), float(finite.max())
+    pad = 0.05 * (hi - lo)
+    inside = d_lo >= lo - pad and d_hi <= hi + pad
+    if inside and (d_hi - d_lo) >= FILL * (hi - lo):
+        (ax.set_xlim if axis == "x" else ax.set_ylim)(min(lo, d_lo), max(hi, d_hi))
+        return
+    line = ax.axvline if axis == "x" else ax.axhline
+    span = max(d_hi - d_lo, 1e-300)
+    view = (d_lo - 0.08 * span, d_hi + 0.08 * span)
+    for bound in (lo, hi):
+        if view[0] <= bound <= view[1]:
+            line(bound, color="0.35", ls=":", lw=1.0)
+    if not ax.get_yscale() == "log" or axis == "x":
+        (ax.set_xlim if axis == "x" else ax.set_ylim)(*view)
+    if inside:
+        notes.append(f"{where}: our {axis} data span [{d_lo:.3g}, {d_hi:.3g}], a small part of the paper's "
+                     f"printed axis [{lo:g}, {hi:g}]; drawn on our own scale (printed bounds dotted where "
+                     "in view)")
     else:
-        finite = values[np.isfinite(values)]
-        notes.append(f"{where}: our {axis} data span [{finite.min():.3g}, {finite.max():.3g}], outside "
-                     f"the paper's printed axis [{lo:g}, {hi:g}]; the axis follows our data")
+        notes.append(f"{where}: our {axis} data span [{d_lo:.3g}, {d_hi:.3g}], outside the paper's printed "
+                     f"axis [{lo:g}, {hi:g}]; drawn on our own scale (printed bounds dotted where in view)")
 
 
-def _timeseries(ax: Any, panel: Mapping[str, Any], res: Result, notes: list[str], where: str) -> None:
+def _runs(panel: Mapping[str, Any], first: str) -> list[str]:
+    return [str(r) for r in panel.get("runs") or [first]]
+
+
+def _label(name: str, run: str, several: bool) -> str:
+    text = _LABELS.get(name, name)
+    return f"{run}: {text}" if several else text
+
+
+def _timeseries(ax: Any, panel: Mapping[str, Any], results: Mapping[str, Result], first: str,
+                notes: list[str], where: str) -> None:
     scale = float(panel.get("scale", 1.0))
-    t = res.data["t"].to_numpy()
+    runs = _runs(panel, first)
+    several = len(runs) > 1
+    if panel.get("log"):
+        ax.set_yscale("log")
     values = []
-    for name in panel["y"]:
-        v = scale * res.data[name].to_numpy()
-        values.append(v)
-        ax.plot(t, v, label=_LABELS.get(name, name), lw=1.2)
-    for name in panel.get("ref", []) or []:
-        ax.plot(t, scale * res.data[name].to_numpy(), "--", lw=0.9, label=_LABELS.get(name, name))
+    for run in runs:
+        res = results[run]
+        t = res.data["t"].to_numpy()
+        for name in panel["y"]:
+            v = scale * res.data[name].to_numpy()
+            if panel.get("log"):
+                v = np.abs(v)
+            values.append(v)
+            ax.plot(t, v, label=_label(name, run, several), lw=1.2)
+        for name in panel.get("ref", []) or []:
+            ax.plot(t, scale * res.data[name].to_numpy(), "--", lw=0.9, label=_label(name, run, several))
     ax.set_xlabel(panel.get("xlabel", "Time [s]"))
     ax.set_ylabel(panel.get("ylabel", ""))
-    _apply_limits(ax, "y", panel.get("paper_ylim"), np.concatenate(values), notes, where)
+    if values:
+        _apply_limits(ax, "y", panel.get("paper_ylim"), np.concatenate(values), notes, where)
+    if panel.get("xlim"):
+        ax.set_xlim(*panel["xlim"])
     ax.grid(True, alpha=0.3)
     ax.legend(fontsize=7, loc="best")
 
 
-def _xy(ax: Any, panel: Mapping[str, Any], res: Result, notes: list[str], where: str) -> None:
-    x, y = res.data[panel["x"]].to_numpy(), res.data[panel["y"]].to_numpy()
-    ref = panel.get("ref")
-    if ref:
-        ax.plot(res.data[ref[0]], res.data[ref[1]], "--", color="0.4", lw=0.9, label="desired")
-    ax.plot(x, y, lw=1.2, label="actual")
-    ax.plot(x[:1], y[:1], "o", ms=4, color="C3", label="start")
+def _xy(ax: Any, panel: Mapping[str, Any], results: Mapping[str, Result], first: str,
+        notes: list[str], where: str) -> None:
+    runs = _runs(panel, first)
+    several = len(runs) > 1
+    xs, ys = [], []
+    for k, run in enumerate(runs):
+        res = results[run]
+        x, y = res.data[panel["x"]].to_numpy(), res.data[panel["y"]].to_numpy()
+        ref = panel.get("ref")
+        if ref and k == 0:
+            ax.plot(res.data[ref[0]], res.data[ref[1]], "--", color="0.4", lw=0.9, label="desired")
+        ax.plot(x, y, lw=1.2, label=run if several else "actual")
+        ax.plot(x[:1], y[:1], "o", ms=4, color="C3", label="start" if k == 0 else None)
+        xs.append(x)
+        ys.append(y)
     ax.set_xlabel(panel.get("xlabel", panel["x"]))
     ax.set_ylabel(panel.get("ylabel", panel["y"]))
-    _apply_limits(ax, "x", panel.get("paper_xlim"), x, notes, where)
-    _apply_limits(ax, "y", panel.get("paper_ylim"), y, notes, where)
+    _apply_limits(ax, "x", panel.get("paper_xlim"), np.concatenate(xs), notes, where)
+    _apply_limits(ax, "y", panel.get("paper_ylim"), np.concatenate(ys), notes, where)
     ax.grid(True, alpha=0.3)
     ax.legend(fontsize=7, loc="best")
 
@@ -94,65 +143,49 @@ def _xy(ax: Any, panel: Mapping[str, Any], res: Result, notes: list[str], where:
 _PANELS: dict[str, Callable[..., None]] = {"timeseries": _timeseries, "xy": _xy}
 
 
+def panel_signals(panels: Iterable[Mapping[str, Any]]) -> frozenset[str]:
+    """The data columns a list of panels reads."""
+    names: set[str] = {"t"}
+    for panel in panels:
+        kind = panel.get("kind", "timeseries")
+        if kind not in _PANELS:
+            raise ValueError(f"unknown panel kind {kind!r}; known: {sorted(_PANELS)}")
+        if kind == "xy":
+            names.update([str(panel["x"]), str(panel["y"])])
+        else:
+            names.update(str(s) for s in panel["y"])
+        names.update(str(s) for s in panel.get("ref") or [])
+    return frozenset(names)
+
+
+def panel_runs(spec: Mapping[str, Any]) -> list[str]:
+    """Every run a panel figure reads: its experiments and the panels' overlaid runs."""
+    runs = [str(e) for e in spec["experiments"]]
+    for panel in spec.get("panels") or []:
+        runs.extend(str(r) for r in panel.get("runs") or [] if str(r) not in runs)
+    return runs
+
+
+def _panels_reads(spec: Mapping[str, Any]) -> frozenset[str]:
+    return panel_signals(spec.get("panels") or [])
+
+
+@figure_kind("panels", reads=_panels_reads)
 def panels_figure(spec: Mapping[str, Any], results: Mapping[str, Result], path: Path) -> list[str]:
-    """Draw a panel figure of one experiment; returns the notes for its caption."""
-    res = results[spec["experiments"][0]]
+    """Draw a panel figure; returns the notes for its caption."""
+    first = str(spec["experiments"][0])
     panels = list(spec["panels"])
     ncols = 2 if len(panels) > 1 else 1
     nrows = int(np.ceil(len(panels) / ncols))
     fig, axes = plt.subplots(nrows, ncols, figsize=(5.2 * ncols, 3.6 * nrows), squeeze=False)
     notes: list[str] = []
     for i, (ax, panel) in enumerate(zip(axes.flat, panels)):
-        _PANELS[panel.get("kind", "timeseries")](ax, panel, res, notes, f"panel {i + 1}")
+        _PANELS[panel.get("kind", "timeseries")](ax, panel, results, first, notes, f"panel {i + 1}")
     for ax in list(axes.flat)[len(panels):]:
         ax.set_visible(False)
-    if not res.ok:
-        notes.append(f"the run is {res.status} at t = {res.sim_s:.3g} s ({res.message})")
+    for run in panel_runs(spec):
+        res = results[run]
+        if not res.ok:
+            notes.append(f"{run} is {res.status} at t = {res.sim_s:.3g} s ({res.message})")
     save_figure(fig, spec, path)
     return notes
-
-
-def floquet_figure(spec: Mapping[str, Any], results: Mapping[str, Result], path: Path) -> list[str]:
-    """Eigenvalues of Phi(t, 0) over one period in the complex plane, and their moduli against t."""
-    res = results[spec["experiments"][0]]
-    d = res.data
-    fig, (ax1, ax2) = plt.subplots(1, 2, figsize=(10.4, 4.2))
-    phi = np.linspace(0, 2 * np.pi, 400)
-    ax1.plot(np.cos(phi), np.sin(phi), color="0.6", lw=0.8, label="unit circle")
-    for i in (1, 2):
-        ax1.plot(d[f"mu{i}_re"], d[f"mu{i}_im"], lw=1.2, label=f"eigenvalue {i} of Phi(t, 0)")
-    mu_re, mu_im = res.scalars["multipliers_re"], res.scalars["multipliers_im"]
-    ax1.plot(mu_re, mu_im, "k*", ms=10, label="multipliers (t = T)")
-    ax1.plot([1.0], [0.0], "r+", ms=12, label="1 (the paper's value)")
-    ax1.set_aspect("equal")
-    ax1.set_xlabel("Re")
-    ax1.set_ylabel("Im")
-    ax1.grid(True, alpha=0.3)
-    ax1.legend(fontsize=7, loc="lower left")
-    for i in (1, 2):
-        ax2.plot(d["t"], np.hypot(d[f"mu{i}_re"], d[f"mu{i}_im"]), label=f"|eigenvalue {i}|")
-    ax2.set_xlabel("Time [s]")
-    ax2.set_ylabel("Modulus [-]")
-    ax2.grid(True, alpha=0.3)
-    ax2.legend(fontsize=7)
-    save_figure(fig, spec, path)
-    mods = ", ".join(f"{abs(complex(a, b)):.6f}" for a, b in zip(mu_re, mu_im))
-    vals = ", ".join(f"{a:.4f}{b:+.4f}i" for a, b in zip(mu_re, mu_im))
-    return [f"multipliers {vals}; moduli {mods}"]
-
-
-FIGURE_KINDS: dict[str, Callable[[Mapping[str, Any], Mapping[str, Result], Path], list[str]]] = {
-    "panels": panels_figure,
-    "floquet": floquet_figure,
-}
-
-
-def draw(spec: Mapping[str, Any], results: Mapping[str, Result], path: Path) -> list[str]:
-    """Draw the declared figure to ``path``; returns its caption notes."""
-    kind = str(spec.get("kind", "panels"))
-    if kind in FIGURE_KINDS:
-        return FIGURE_KINDS[kind](spec, results, path)
-    module, _, name = kind.rpartition(".")
-    if module:  # a paper's own figure kind, by dotted path
-        return getattr(importlib.import_module(module), name)(spec, results, path)
-    raise ValueError(f"unknown figure kind {kind!r}; known: {sorted(FIGURE_KINDS)} or module.function")

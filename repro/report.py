@@ -1,7 +1,10 @@
-"""Figures and claims from Results -> results/<key>/: REPORT.md, figures/, metrics.json, data/, config/.
+"""The report stage: a Plan and its Results -> results/<key>/ (REPORT.md, metrics.json, figures/, data/,
+config/, SENSITIVITY.md).
 
-The folder is replaced atomically. A run of one experiment keeps the other experiments' stored data,
-redraws the figures that use the experiment and re-evaluates every claim from what is stored.
+Reads the Plan and the Results only. The folder is replaced atomically. A partial run (one experiment)
+keeps what the folder holds for the rest: it redraws the figures whose runs it has (the other runs from
+the committed data), re-evaluates the claims whose experiments all ran, and keeps the other claims'
+entries marked "not evaluated in this run" (they do not count toward the exit status).
 """
 
 from __future__ import annotations
@@ -16,35 +19,39 @@ from pathlib import Path
 from typing import Any, Mapping
 
 import yaml
-from omegaconf import DictConfig, OmegaConf
 
 from repro.cache import dependency_versions
-from repro.claims import describe_tolerance, evaluate, load_claims
-from repro.plotting import draw
-from repro.results import AtomicFolder, Result, load_result, save_result, to_json
-from repro.runner import Planned, resolved_config
+from repro.claims import describe_tolerance
+from repro.committed import load_committed, save_committed
+from repro.errors import EXIT_CLAIMS_DIFFER, EXIT_EXPERIMENT_FAILED, EXIT_OK
+from repro.metrics import metric_inputs
+from repro.plan import Plan
+from repro.registry import get_figure_kind
+from repro.results import AtomicFolder, Result, to_json
+from repro.sensitivity import write_sensitivity
+from repro.verdicts import CHECK, NOT_EVALUATED, Counts, assumption_table, counts, judge_all
 
 ROOT = Path(__file__).resolve().parents[1]
 
 
 @dataclass(frozen=True)
 class Outcome:
-    """What a paper run produced: counts for the exit status and the folder written."""
+    """What a paper run produced: what the exit status answers for, and the folder written."""
 
     folder: Path
-    experiments_not_ok: list[str]
-    claims_failed: list[str]
-    counts: dict[str, int]
+    experiments_not_ok: list[str]  # experiments that did not end as they declare
+    claims_failed: list[str]  # claims evaluated in this run that fail
+    counts: Counts
     figures_failed: tuple[str, ...] = ()
 
     @property
     def exit_code(self) -> int:
-        """0 only when every experiment ran and no claim failed; 1 when a claim failed (the run itself
-        completed), 3 when an experiment diverged or failed or a figure could not be drawn (2 is bad
-        input, raised before any work)."""
+        """0 when every experiment ran as expected and no claim evaluated failed; 1 when a claim failed
+        (the run itself completed), 3 when an experiment diverged or failed unexpectedly or a figure
+        could not be drawn (2, bad input, is raised before any work)."""
         if self.experiments_not_ok or self.figures_failed:
-            return 3
-        return 1 if self.claims_failed else 0
+            return EXIT_EXPERIMENT_FAILED
+        return EXIT_CLAIMS_DIFFER if self.claims_failed else EXIT_OK
 
 
 def git_commit() -> str:
@@ -87,146 +94,246 @@ def notes_section(key: str, heading: str) -> str:
     return "\n".join(out).strip()
 
 
-def _fmt(value: Any) -> str:
+def fmt(value: Any) -> str:
+    """A value for a table cell."""
     if value is None:
         return "-"
     if isinstance(value, float):
         return f"{value:.4g}"
-    return _cell(str(value))
+    return cell(str(value))
 
 
-def _cell(text: str) -> str:
+def cell(text: str) -> str:
     """Text safe inside a Markdown table cell."""
     return text.replace("|", "\\|").replace("\n", " ")
 
 
-def _figure_ids(cfg: DictConfig, fresh: Mapping[str, Result]) -> list[str]:
-    figs = cfg.paper.figures
-    if cfg.experiment is None:
-        return list(figs.keys())
-    return [f for f in figs if any(e in fresh for e in figs[f].experiments)]
-
-
-def write(cfg: DictConfig, planned: list[Planned], fresh: Mapping[str, Result],
-          command: str, sources: Mapping[str, str] | None = None) -> Outcome:
-    """Write the paper's results folder from the fresh Results (and stored ones for the rest)."""
-    key = str(cfg.paper.key)
-    folder = Path(str(cfg.results_dir)) / key
-    partial = cfg.experiment is not None
-    with AtomicFolder(folder, keep=partial) as tmp:
-        for res in fresh.values():
-            save_result(res, tmp)
-        results: dict[str, Result] = {}
-        for name in cfg.paper.experiments:
-            stored = fresh.get(name) or load_result(tmp, name)
-            if stored is not None:
-                results[name] = stored
-        (tmp / "figures").mkdir(exist_ok=True)
-        captions: dict[str, list[str]] = {}
-        figures_failed: list[str] = []
-        for fid in _figure_ids(cfg, fresh):
-            spec = OmegaConf.to_container(cfg.paper.figures[fid], resolve=True)
-            assert isinstance(spec, dict)
-            missing = [e for e in spec["experiments"] if e not in results or results[e].data.empty]
-            if missing:
-                captions[fid] = [f"not drawn: no data for {', '.join(missing)}"]
-                continue
-            try:
-                captions[fid] = draw(spec, results, tmp / "figures" / f"{fid}.png")
-            except Exception as exc:  # a figure that cannot be drawn is reported; the others still are
-                figures_failed.append(fid)
-                captions[fid] = [f"not drawn: {type(exc).__name__}: {exc}"]
-        old_metrics = _read_json(tmp / "metrics.json") if partial else {}
-        for fid, notes in old_metrics.get("figure_notes", {}).items():
-            captions.setdefault(fid, notes)
-        claims_path = ROOT / "papers" / key / "claims.yaml"
-        claims = load_claims(claims_path) if claims_path.exists() else []
-        claim_entries: dict[str, dict[str, Any]] = {}
-        for claim in claims:
-            if all(e in results for e in claim.experiments):
-                claim_entries[claim.id] = evaluate(claim, results)
-            elif claim.id in old_metrics:  # a partial run keeps what it cannot re-evaluate
-                claim_entries[claim.id] = old_metrics[claim.id]
-            elif not partial:
-                claim_entries[claim.id] = evaluate(claim, results)
-        # the exit status answers for the experiments this run computed
-        judged = [c.id for c in claims if c.id in claim_entries
-                  and (not partial or set(c.experiments) & set(fresh))]
-        old_experiments = old_metrics.get("experiments", {})
-        experiments = {}
-        for name, res in results.items():
-            source = (sources or {}).get(name) or old_experiments.get(name, {}).get("source", "")
-            experiments[name] = {**res.summary(), "source": source}
-        commit = git_commit()
-        provenance = {"command": command, "commit": commit,
-                      "date": datetime.now(timezone.utc).strftime("%Y-%m-%d %H:%M UTC"),
-                      "environment": environment()}
-        figures_written = sorted(p.stem for p in (tmp / "figures").glob("*.png"))
-        metrics = {**claim_entries, "figures": figures_written, "experiments": experiments,
-                   "figure_notes": captions, "provenance": provenance}
-        (tmp / "metrics.json").write_text(to_json(metrics))
-        (tmp / "config").mkdir(exist_ok=True)
-        for item in planned:
-            (tmp / "config" / f"{item.name}.yaml").write_text(
-                yaml.safe_dump(resolved_config(item), sort_keys=False))
-        (tmp / "REPORT.md").write_text(_report(cfg, results, claim_entries, captions, provenance,
-                                               experiments))
-    counts: dict[str, int] = {}
-    for entry in claim_entries.values():
-        counts[entry["status"]] = counts.get(entry["status"], 0) + 1
-    not_ok = [n for n, r in fresh.items() if not r.ok]
-    failed = [cid for cid in judged if claim_entries[cid]["status"] == "fail"]
-    return Outcome(folder, not_ok, failed, counts, tuple(figures_failed))
-
-
 def _read_json(path: Path) -> dict[str, Any]:
     try:
-        return json.loads(path.read_text())
+        data = json.loads(path.read_text())
     except (OSError, ValueError):
         return {}
+    return data if isinstance(data, dict) else {}
 
 
-def _report(cfg: DictConfig, results: Mapping[str, Result], claims: Mapping[str, dict[str, Any]],
-            captions: Mapping[str, list[str]], provenance: Mapping[str, Any],
-            experiments: Mapping[str, dict[str, Any]]) -> str:
-    key = str(cfg.paper.key)
-    lines = [f"# Reproduction report: {cfg.paper.title}", "", f"*{cfg.paper.citation}*", "",
+def committed_columns(plan: Plan) -> dict[str, set[str] | None]:
+    """Per experiment, the columns its figures and claims read (None: a figure may read any)."""
+    out: dict[str, set[str] | None] = {name: {"t"} for name in plan.experiments}
+    for fid, spec in plan.figures.items():
+        reads = plan.figure_reads.get(fid)
+        for name in spec["experiments"] + [r for p in spec.get("panels") or [] for r in p.get("runs") or []]:
+            if reads is None or out.get(name) is None:
+                out[name] = None
+            else:
+                out[name] |= set(reads)
+    for cplan in plan.judged.values():
+        inputs = metric_inputs(str(cplan.claim.metric), cplan.claim.args)
+        for name in cplan.runs:
+            if out.get(name) is not None:
+                out[name] |= set(inputs.signals)
+    return out
+
+
+def write(plan: Plan, ran: Mapping[str, Result], sources: Mapping[str, str], results_dir: Path,
+          command: str) -> Outcome:
+    """Write the paper's results folder (module docstring)."""
+    folder = Path(results_dir) / plan.key
+    baseline = {name: ran[name] for name in plan.selected if name in ran}
+    with AtomicFolder(folder, keep=plan.partial) as tmp:
+        old = _read_json(tmp / "metrics.json") if plan.partial else {}
+        columns = committed_columns(plan)
+        for name, res in baseline.items():
+            save_committed(res, tmp, columns.get(name))
+        drawable: dict[str, Result] = dict(baseline)
+        for name in plan.experiments:
+            if name not in drawable:
+                stored = load_committed(tmp, name)
+                if stored is not None:
+                    drawable[name] = stored
+        (tmp / "figures").mkdir(exist_ok=True)
+        captions: dict[str, list[str]] = dict(old.get("figure_notes", {}))
+        figures_failed: list[str] = []
+        for fid, spec in plan.figures.items():
+            names = spec["experiments"] + [r for p in spec.get("panels") or [] for r in p.get("runs") or []]
+            missing = [n for n in names if n not in drawable or drawable[n].data.empty]
+            if missing:
+                captions[fid] = [f"not drawn: no data for {', '.join(missing)}"]
+                (tmp / "figures" / f"{fid}.png").unlink(missing_ok=True)
+                continue
+            try:
+                captions[fid] = get_figure_kind(str(spec.get("kind", "panels"))).draw(
+                    spec, drawable, tmp / "figures" / f"{fid}.png")
+            except Exception as exc:  # noqa: BLE001 - a figure that cannot be drawn is reported
+                figures_failed.append(fid)
+                captions[fid] = [f"not drawn: {type(exc).__name__}: {exc}"]
+        entries = judge_all(plan, ran)
+        old_claims = old.get("claims", {})
+        claims: dict[str, dict[str, Any]] = {}
+        for claim in plan.claims:
+            if claim.id in entries:
+                claims[claim.id] = entries[claim.id]
+            elif claim.id in old_claims:
+                claims[claim.id] = {**old_claims[claim.id], "evaluated": False,
+                                    "note": "not evaluated in this run (its experiments did not all run); "
+                                            "the value is the folder's previous one"}
+            else:
+                claims[claim.id] = {"value": None, "paper": claim.paper, "unit": claim.unit,
+                                    "tolerance": claim.tolerance, "figure": claim.figure,
+                                    "statement": claim.statement, "source": claim.source,
+                                    "status": "fail", "kind": claim.kind, "evaluated": False,
+                                    "note": "not evaluated in this run", "controls": {}, "weak": False,
+                                    "depends_on": NOT_EVALUATED}
+        assumptions = assumption_table(plan, claims)
+        total = counts(claims, len(plan.assumptions))
+        old_experiments = old.get("experiments", {})
+        experiments: dict[str, Any] = {}
+        for name in plan.experiments:
+            if name in baseline:
+                experiments[name] = {**baseline[name].summary(), "source": sources.get(name, "")}
+            elif name in old_experiments:
+                experiments[name] = old_experiments[name]
+        provenance = {"command": command, "commit": git_commit(),
+                      "date": datetime.now(timezone.utc).strftime("%Y-%m-%d %H:%M UTC"),
+                      "environment": environment(), "sensitivity": plan.sensitivity}
+        figures_written = sorted(p.stem for p in (tmp / "figures").glob("*.png") if p.stem != "sensitivity")
+        metrics = {"claims": claims, "summary": total.as_dict(), "assumptions": assumptions,
+                   "figures": figures_written, "experiments": experiments, "figure_notes": captions,
+                   "provenance": provenance}
+        (tmp / "metrics.json").write_text(to_json(metrics))
+        (tmp / "config").mkdir(exist_ok=True)
+        for name in baseline:
+            (tmp / "config" / f"{name}.yaml").write_text(
+                yaml.safe_dump(plan.runs[name].resolved(), sort_keys=False))
+        if plan.assumptions and plan.judged:
+            write_sensitivity(plan, claims, tmp)
+        (tmp / "REPORT.md").write_text(report_text(plan, claims, total, assumptions, captions, provenance,
+                                                   experiments))
+    not_ok = [n for n, r in baseline.items()
+              if r.status == "failed" or (r.status == "diverged" and r.expect != "diverged")]
+    failed = [cid for cid, e in claims.items() if e.get("evaluated") and e["status"] == "fail"]
+    return Outcome(folder, not_ok, failed, total, tuple(figures_failed))
+
+
+def _tol(e: Mapping[str, Any]) -> str:
+    return describe_tolerance(e.get("tolerance") or {})
+
+
+def _unit(e: Mapping[str, Any]) -> str:
+    return f" {e['unit']}" if e.get("unit") not in (None, "", "-") else ""
+
+
+def _controls_cell(e: Mapping[str, Any]) -> str:
+    controls = e.get("controls") or {}
+    if not controls:
+        return "none"
+    values = e.get("control_values") or {}
+    return "; ".join(f"{cid}: {s} ({fmt(values.get(cid))})" for cid, s in controls.items())
+
+
+def _depends_cell(e: Mapping[str, Any]) -> str:
+    dep = e.get("depends_on")
+    if dep == NOT_EVALUATED or dep is None:
+        return NOT_EVALUATED
+    if not dep:
+        return "-"
+    text = ", ".join(dep)
+    rescued = e.get("rescued_by") or []
+    return text + (f" (passes under {', '.join(rescued)})" if rescued else "")
+
+
+def _verdict(e: Mapping[str, Any]) -> str:
+    status = e["status"]
+    if not e.get("evaluated", True):
+        return f"{status} (not evaluated in this run)"
+    if status == "pass" and e.get("weak"):
+        return "**pass (weak)**"
+    if status == "fail" and e.get("kind") != CHECK and e.get("depends_on_complete") and not e.get("rescued_by"):
+        return "**fail (robust)**"
+    return f"**{status}**"
+
+
+def summary_line(c: Counts) -> str:
+    """The counts in one line."""
+    return (f"{c.reproduced} reproduced, {c.weak} weak, {c.fail_robust} fail (robust), {c.fail_depends} fail "
+            f"(an alternative reading rescues), {c.fail_unknown} fail (sensitivity not evaluated), "
+            f"{c.not_reproducible} not reproducible; checks: {c.checks_pass} pass, {c.checks_fail} fail; "
+            f"{c.assumptions} declared assumptions"
+            + (f"; {c.not_evaluated} not evaluated in this run" if c.not_evaluated else ""))
+
+
+def report_text(plan: Plan, claims: Mapping[str, Mapping[str, Any]], total: Counts,
+                assumptions: Mapping[str, Any], captions: Mapping[str, list[str]],
+                provenance: Mapping[str, Any], experiments: Mapping[str, Mapping[str, Any]]) -> str:
+    """REPORT.md."""
+    key, paper = plan.key, plan.paper
+    lines = [f"# Reproduction report: {paper.title}", "", f"*{paper.citation}*", "",
              f"Regenerated by `{provenance['command']}` from commit `{provenance['commit']}` on "
              f"{provenance['date']}. Reproduction notes (derivations, every choice and why): "
              f"[papers/{key}/NOTES.md](../../papers/{key}/NOTES.md); claims: "
              f"[papers/{key}/claims.yaml](../../papers/{key}/claims.yaml).", ""]
-    counts: dict[str, int] = {}
-    for e in claims.values():
-        counts[e["status"]] = counts.get(e["status"], 0) + 1
-    ok = sum(r.ok for r in results.values())
+    ok = sum(1 for e in experiments.values() if e.get("status") == e.get("expect", "ok"))
     lines += ["## Summary", "",
-              f"- experiments: {ok} of {len(cfg.paper.experiments)} ran to their end "
-              f"({len(results)} with results)",
-              "- claims: " + (", ".join(f"{n} {s}" for s, n in sorted(counts.items())) or "none"), ""]
-    lines += ["## Experiments", "", "| experiment | what | status | simulated [s] | wall [s] | source | note |",
-              "|---|---|---|---|---|---|---|"]
-    for name, spec in cfg.paper.experiments.items():
-        res = results.get(name)
-        if res is None:
-            lines.append(f"| {name} | {spec.description} | not run | - | - | | |")
-            continue
-        source = experiments.get(name, {}).get("source", "")
-        lines.append(f"| {name} | {spec.description} | {res.status} | {res.sim_s:.3g} | "
-                     f"{res.wall_s:.2f} | {_cell(source)} | {_cell(res.message)} |")
-    lines += ["", "## Claims", "", "| claim | figure | the paper says | paper | ours | tolerance | status "
+              f"- experiments: {ok} of {len(plan.experiments)} ended as they declare "
+              f"({len(experiments)} with results)",
+              f"- claims: {summary_line(total)}",
+              "- a claim is *reproduced* when it passes and fails under at least one negative control (a "
+              "plausible wrong reading); *weak* when it passes under every control too (it could not have "
+              "failed); a failure is *robust* when no declared alternative reading of an unprinted input "
+              "rescues it. Checks (true by construction of our inputs, or numerics) are not counted as "
+              "reproduced." + ("" if plan.sensitivity else
+                               " Sensitivity: this run reused cached alternative runs where it could "
+                               "(`repro paper=" + key + " sensitivity=true` reruns them all)."), ""]
+    lines += ["## Experiments", "", "| experiment | what | status | expected | simulated [s] | wall [s] | source "
               "| note |", "|---|---|---|---|---|---|---|---|"]
-    for cid, e in claims.items():
-        unit = f" {e['unit']}" if e.get("unit") not in (None, "", "-") else ""
-        lines.append(f"| `{cid}` | {e['figure']} | {_cell(e['statement'])} | {_fmt(e['paper'])}{unit} | "
-                     f"{_fmt(e['value'])}{unit} | {describe_tolerance(e['tolerance'])} | "
-                     f"**{e['status']}** | {_cell(e.get('note') or '')} |")
+    for name, exp in plan.experiments.items():
+        e = experiments.get(name)
+        if e is None:
+            lines.append(f"| {name} | {cell(exp.description)} | not run | {exp.expect} | - | - | | |")
+            continue
+        lines.append(f"| {name} | {cell(exp.description)} | {e['status']} | {e.get('expect', 'ok')} | "
+                     f"{float(e.get('sim_s') or 0):.3g} | {float(e.get('wall_s') or 0):.2f} | "
+                     f"{cell(str(e.get('source', '')))} | {cell(str(e.get('message', '')))} |")
+    repro_rows = [(cid, e) for cid, e in claims.items() if e.get("kind", "reproduction") != CHECK
+                  and e["status"] != "not-reproducible"]
+    check_rows = [(cid, e) for cid, e in claims.items() if e.get("kind") == CHECK]
+    nr_rows = [(cid, e) for cid, e in claims.items() if e["status"] == "not-reproducible"]
+    lines += ["", "## Claims", "", "| claim | figure | the paper says | paper | ours | tolerance | verdict | "
+              "negative controls (status, value) | depends on | note |",
+              "|---|---|---|---|---|---|---|---|---|---|"]
+    for cid, e in repro_rows:
+        unit = _unit(e)
+        lines.append(f"| `{cid}` | {e['figure']} | {cell(e['statement'])} | {fmt(e['paper'])}{unit} | "
+                     f"{fmt(e['value'])}{unit} | {_tol(e)} | {_verdict(e)} | {cell(_controls_cell(e))} | "
+                     f"{cell(_depends_cell(e))} | {cell(e.get('note') or '')} |")
+    if check_rows:
+        lines += ["", "### Checks", "", "True by construction of our own inputs, or numerics checks; not "
+                  "counted as reproduced.", "",
+                  "| check | figure | what | expected | ours | tolerance | status | note |",
+                  "|---|---|---|---|---|---|---|---|"]
+        for cid, e in check_rows:
+            unit = _unit(e)
+            lines.append(f"| `{cid}` | {e['figure']} | {cell(e['statement'])} | {fmt(e['paper'])}{unit} | "
+                         f"{fmt(e['value'])}{unit} | {_tol(e)} | **{e['status']}** | {cell(e.get('note') or '')} |")
+    if nr_rows:
+        lines += ["", "### Not reproducible", "", "| claim | figure | the paper says | why |", "|---|---|---|---|"]
+        for cid, e in nr_rows:
+            lines.append(f"| `{cid}` | {e['figure']} | {cell(e['statement'])} | {cell(e.get('note') or '')} |")
+    if plan.assumptions:
+        lines += ["", "## Assumptions", "", "Inputs the text does not print, or prints ambiguously; the "
+                  "reading used and the alternatives run ([SENSITIVITY.md](SENSITIVITY.md)).", "",
+                  "| assumption | the text | reading | why | alternatives: claims whose status flips |",
+                  "|---|---|---|---|---|"]
+        for a in plan.assumptions:
+            alts = assumptions.get(a.id, {}).get("alternatives", {})
+            flips = "; ".join(f"{alt}: " + (v if isinstance(v, str) else (", ".join(v) or "none"))
+                              for alt, v in alts.items())
+            lines.append(f"| `{a.id}` | {cell(a.text)} | {cell(a.reading)} | {cell(a.why)} | {cell(flips)} |")
     lines += ["", "## Figures", ""]
-    for fid in cfg.paper.figures:
-        spec = cfg.paper.figures[fid]
+    for fid, spec in plan.paper.figures.items():
         lines += [f"### {fid}", "", f"{spec.get('title', '')}", ""]
-        if (Path(str(cfg.results_dir)) / key / "figures").exists() or fid in captions:
+        if fid in captions and not any(n.startswith("not drawn") for n in captions[fid]):
             lines.append(f"![{fid}](figures/{fid}.png)")
-        for note in captions.get(fid, []):
+        for note in captions.get(str(fid), []):
             lines.append(f"- note: {note}")
         lines.append("")
     deviations = notes_section(key, "Deviations from the paper")
@@ -234,33 +341,49 @@ def _report(cfg: DictConfig, results: Mapping[str, Result], claims: Mapping[str,
         lines += ["## What differs from the paper, and why", "", deviations, ""]
     env = provenance["environment"]
     lines += ["## Environment", "", ", ".join(f"{k} {v}" for k, v in env.items()), "",
-              "The resolved configuration of every experiment is in [config/](config/).", ""]
+              "The resolved configuration of every experiment is in [config/](config/); the data every "
+              "figure and claim reads, at the figures' resolution, in [data/](data/).", ""]
     return "\n".join(lines)
 
 
 def write_index(results_dir: Path, keys: list[str]) -> Path:
-    """results/README.md: one table of the papers with their figures, claim counts and reports."""
+    """results/README.md: per paper, the claim counts, a thumbnail of each figure and its verdicts."""
     lines = ["# Results", "", "Regenerated by `repro paper=all` (or one paper at a time with "
-             "`repro paper=<key>`); each report lists its claims, figures and what differs from the paper.",
-             "", "| paper | title | figures | claims pass | fail | not-reproducible | experiments ok | report |",
-             "|---|---|---|---|---|---|---|---|"]
+             "`repro paper=<key>`); each report lists its claims, their negative controls, the declared "
+             "assumptions and what differs from the paper.", "",
+             "| paper | reproduced | weak | fail (robust) | fail (an alternative rescues) | fail (not evaluated) "
+             "| checks pass/fail | not reproducible | assumptions | experiments as declared | report |",
+             "|---|---|---|---|---|---|---|---|---|---|---|"]
+    gallery: list[str] = []
     for key in keys:
         metrics = _read_json(results_dir / key / "metrics.json")
         if not metrics:
-            lines.append(f"| {key} | | not run | | | | | |")
+            lines.append(f"| {key} | not run | | | | | | | | | |")
             continue
-        claims = [v for v in metrics.values() if isinstance(v, dict) and "status" in v]
-        count = {s: sum(c["status"] == s for c in claims) for s in ("pass", "fail", "not-reproducible")}
+        s = metrics.get("summary", {})
         exps = metrics.get("experiments", {})
-        ok = sum(e.get("status") == "ok" for e in exps.values())
-        title = _read_title(results_dir / key / "REPORT.md")
-        lines.append(f"| `{key}` | {_cell(title)} | {', '.join(metrics.get('figures', []))} | "
-                     f"{count['pass']} | {count['fail']} | {count['not-reproducible']} | "
+        ok = sum(e.get("status") == e.get("expect", "ok") for e in exps.values())
+        lines.append(f"| `{key}` | {s.get('reproduced', 0)} | {s.get('weak', 0)} | {s.get('fail_robust', 0)} | "
+                     f"{s.get('fail_depends', 0)} | {s.get('fail_unknown', 0)} | {s.get('checks_pass', 0)}/"
+                     f"{s.get('checks_fail', 0)} | {s.get('not_reproducible', 0)} | {s.get('assumptions', 0)} | "
                      f"{ok}/{len(exps)} | [REPORT.md]({key}/REPORT.md) |")
+        gallery += ["", f"## {key}", "", _read_title(results_dir / key / "REPORT.md"), ""]
+        by_figure: dict[str, list[str]] = {}
+        for cid, e in metrics.get("claims", {}).items():
+            mark = {"pass": "pass", "fail": "FAIL", "not-reproducible": "n/r"}.get(e.get("status"), "?")
+            if e.get("status") == "pass" and e.get("weak"):
+                mark = "weak"
+            if e.get("kind") == CHECK:
+                mark = f"check {mark}"
+            by_figure.setdefault(str(e.get("figure")), []).append(f"`{cid}` {mark}")
+        gallery += ["| figure | claims |", "|---|---|"]
+        for fid in metrics.get("figures", []):
+            thumb = f"<img src=\"{key}/figures/{fid}.png\" width=\"220\">"
+            gallery.append(f"| {thumb}<br>{fid} | {'<br>'.join(by_figure.get(fid, [])) or '-'} |")
     path = results_dir / "README.md"
     results_dir.mkdir(parents=True, exist_ok=True)
     tmp = path.with_name(".README.md.tmp")
-    tmp.write_text("\n".join(lines) + "\n")
+    tmp.write_text("\n".join(lines + ["", "# Gallery"] + gallery) + "\n")
     tmp.replace(path)
     return path
 

@@ -25,7 +25,8 @@ class Result:
     """The outcome of one experiment.
 
     ``data`` holds time series (a ``t`` column [s] first), ``scalars`` named numbers; ``status`` is
-    ``ok``, ``diverged`` (stopped at ``sim_s``) or ``failed`` (an error, in ``message``).
+    ``ok``, ``diverged`` (stopped at ``sim_s``) or ``failed`` (an error, in ``message``); ``expect`` is
+    what the experiment declares (``diverged`` when its point is to diverge).
     """
 
     experiment: str
@@ -35,16 +36,27 @@ class Result:
     message: str = ""
     wall_s: float = 0.0  # [s] wall-clock time of the run
     sim_s: float = 0.0  # [s] simulated time reached
+    expect: str = "ok"
 
     @property
     def ok(self) -> bool:
         """True when the experiment ran to its end."""
         return self.status == "ok"
 
+    @property
+    def as_expected(self) -> bool:
+        """True when the run ended as its experiment declares (to its end, or diverged if expected)."""
+        return self.status == self.expect
+
+    @property
+    def usable(self) -> bool:
+        """True when claims may read it: it ran to its end, or diverged as expected."""
+        return self.status == "ok" or (self.status == "diverged" and self.expect == "diverged")
+
     def summary(self) -> dict[str, Any]:
         """The ``experiments`` entry of metrics.json."""
-        return {"status": self.status, "wall_s": round(self.wall_s, 3), "sim_s": round(self.sim_s, 6),
-                "message": self.message}
+        return {"status": self.status, "expect": self.expect, "wall_s": round(self.wall_s, 3),
+                "sim_s": round(self.sim_s, 6), "message": self.message}
 
 
 def _jsonable(value: Any) -> Any:

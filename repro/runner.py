@@ -1,154 +1,126 @@
-"""Experiment configs -> Results: compose each experiment, validate it, run it, keep going on failure.
+"""The run stage: a Plan's runs -> Results, taken from the cache where it holds them, the others computed
+in parallel processes (one per core by default, ``jobs=``), every run independent and deterministic.
 
-Each experiment of a paper is the top-level config re-composed with the experiment's own overrides
-(``paper.experiments.<id>.overrides``) followed by the command line's overrides, so ``integrator=rk4`` or
-``model.k=1.0`` on the command line applies to every experiment that is run.
+A run that raises becomes a ``failed`` Result (the others still run). Runs with the same content address
+(the same resolved config) are computed once.
 """
 
 from __future__ import annotations
 
 import dataclasses
+import multiprocessing
+import os
 import sys
 import time
 import traceback
+from concurrent.futures import Future, ProcessPoolExecutor, as_completed
 from dataclasses import dataclass
-from typing import Any, Callable, Iterable
+from typing import Callable
 
 import pandas as pd
-from hydra import compose
-from hydra.errors import HydraException, InstantiationException
-from omegaconf import DictConfig, OmegaConf
-from omegaconf.errors import OmegaConfBaseException
+from omegaconf import OmegaConf
 
 from repro.cache import CacheKey, ResultCache
-from repro.errors import UserError
-from repro.experiments import build, kind_function
+from repro.plan import Plan, Run
+from repro.registry import get_experiment_kind
 from repro.results import Result
 
-#: command-line keys that select what to run or where to write, not what an experiment is
-_RUN_KEYS = ("experiment", "results_dir", "cache", "cache_dir")
-
-
-def override_key(override: str) -> str:
-    """The key of a Hydra override string (``+a.b=1`` -> ``a.b``)."""
-    return override.split("=", 1)[0].lstrip("+~")
-
-
-def merge_overrides(first: Iterable[str], then: Iterable[str]) -> list[str]:
-    """Overrides with the later ones replacing earlier ones of the same key, order kept."""
-    merged: dict[str, str] = {}
-    for o in list(first) + list(then):
-        merged.pop(override_key(o), None)
-        merged[override_key(o)] = o
-    return list(merged.values())
-
-
-def user_overrides(task_overrides: Iterable[str]) -> list[str]:
-    """The command-line overrides that shape experiments (not hydra.*, experiment, results_dir)."""
-    return [o for o in task_overrides
-            if not override_key(o).startswith("hydra") and override_key(o) not in _RUN_KEYS]
-
-
-def select_experiments(cfg: DictConfig) -> list[str]:
-    """The experiment ids to run: all of the paper's, or the one named by ``experiment``."""
-    names = list(cfg.paper.experiments.keys())
-    if cfg.experiment is None:
-        return names
-    if cfg.experiment not in names:
-        raise UserError(f"unknown experiment {cfg.experiment!r} for paper {cfg.paper.key!r}; "
-                        f"it has: {', '.join(names)}")
-    return [str(cfg.experiment)]
-
-
-def _cause(exc: BaseException) -> str:
-    while isinstance(exc, InstantiationException) and exc.__cause__ is not None:
-        exc = exc.__cause__
-    return str(exc)
-
-
-def compose_experiment(paper_key: str, name: str, spec: DictConfig, overrides: list[str]) -> DictConfig:
-    """The fully composed config of one experiment."""
-    merged = merge_overrides([f"paper={paper_key}", *spec.overrides], overrides)
-    try:
-        return compose(config_name="config", overrides=merged)
-    except (HydraException, OmegaConfBaseException) as exc:
-        raise UserError(f"experiment {name!r}: {exc}") from None
-
-
-def validate(cfg: DictConfig, name: str) -> None:
-    """Build every part of an experiment once so that bad values fail before any work."""
-    try:
-        kind_function(str(cfg.paper.experiments[name].kind))
-    except KeyError as exc:
-        raise UserError(f"experiment {name!r}: {exc.args[0]}") from None
-    try:
-        for group in ("model", "trajectory", "integrator"):
-            if cfg.get(group) is not None:
-                build(cfg[group])
-        if cfg.get("controller") is not None and cfg.paper.experiments[name].kind == "simulate":
-            build(cfg.controller, model=build(cfg.model), trajectory=build(cfg.trajectory))
-    except (InstantiationException, ValueError, TypeError) as exc:
-        raise UserError(f"experiment {name!r}: {_cause(exc)}") from None
-    duration = cfg.sim.duration
-    if not duration > 0:
-        raise UserError(f"experiment {name!r}: sim.duration must be > 0, got {duration}")
+#: (run id, simulated time reached) of the experiment in progress
+ProgressFn = Callable[[str, float], None]
+#: (run id, Result, source, done, total) when a run has finished
+DoneFn = Callable[[str, Result, str, int, int], None]
 
 
 @dataclass(frozen=True)
-class Planned:
-    """An experiment ready to run."""
+class Ran:
+    """A run's Result and where it came from (computed, or cached, and why)."""
 
-    name: str
-    kind: str
-    cfg: DictConfig
-
-
-def plan(cfg: DictConfig, task_overrides: Iterable[str]) -> list[Planned]:
-    """Compose and validate every selected experiment (all input errors surface here)."""
-    extra = user_overrides(task_overrides)
-    planned = []
-    for name in select_experiments(cfg):
-        spec = cfg.paper.experiments[name]
-        exp_cfg = compose_experiment(str(cfg.paper.key), name, spec, extra)
-        validate(exp_cfg, name)
-        planned.append(Planned(name, str(spec.kind), exp_cfg))
-    return planned
+    result: Result
+    source: str
 
 
-def run_one(item: Planned, progress: Callable[[str, float], None] | None = None) -> Result:
-    """Run one experiment; an exception becomes a ``failed`` Result (the others still run)."""
+def run_one(run: Run, progress: ProgressFn | None = None) -> Result:
+    """Run one experiment; an exception becomes a ``failed`` Result."""
     start = time.perf_counter()
-    report = None if progress is None else (lambda t: progress(item.name, t))
+    report = None if progress is None else (lambda t: progress(run.id, t))
     try:
-        return kind_function(item.kind)(item.cfg, item.name, report)
+        res = get_experiment_kind(run.kind).run(run.cfg, run.experiment, report)
     except Exception as exc:  # noqa: BLE001 - recorded, and the paper's other experiments go on
-        print(f"[repro] experiment {item.name} failed: {exc}\n{traceback.format_exc(limit=4)}",
-              file=sys.stderr)
-        return Result(item.name, pd.DataFrame({"t": []}), {}, "failed", f"{type(exc).__name__}: {exc}",
-                      time.perf_counter() - start, 0.0)
+        print(f"[repro] {run.id} failed: {exc}\n{traceback.format_exc(limit=4)}", file=sys.stderr)
+        res = Result(run.experiment, pd.DataFrame({"t": []}), {}, "failed", f"{type(exc).__name__}: {exc}",
+                     time.perf_counter() - start, 0.0)
+    return _finish(run, res)
 
 
-def resolved_config(item: Planned) -> dict[str, Any]:
-    """The experiment's resolved config without the paper's figure declarations."""
-    data = OmegaConf.to_container(item.cfg, resolve=True)
-    assert isinstance(data, dict)
-    paper = data.pop("paper", {})
-    data["overrides"] = list(paper.get("experiments", {}).get(item.name, {}).get("overrides", []))
-    for key in _RUN_KEYS:
-        data.pop(key, None)
-    return data
+def _finish(run: Run, res: Result) -> Result:
+    """The Result as this run's: its id, its expectation and its grid values."""
+    scalars = dict(res.scalars)
+    if run.grid:
+        scalars["grid"] = {k: v for k, v in run.grid}
+    return dataclasses.replace(res, experiment=run.experiment, expect=run.expect, scalars=scalars)
 
 
-def run_cached(item: Planned, cache: ResultCache | None, paper: str,
-               progress: Callable[[str, float], None] | None = None) -> tuple[Result, str]:
-    """Run one experiment unless the cache holds its Result; (Result, where it came from and why)."""
-    if cache is None:
-        return run_one(item, progress), "computed: cache=false"
-    key = CacheKey.of(item.name, resolved_config(item))
-    scope = f"{paper}/{item.name}"
-    found = cache.get(scope, key)
-    if found.result is not None:
-        return dataclasses.replace(found.result, experiment=item.name), found.reason
-    result = run_one(item, progress)
-    cache.put(scope, key, result)
-    return result, found.reason
+def _portable(run: Run) -> Run:
+    """The run with a plain (untyped) config: the structured schemas do not pickle to a worker."""
+    return dataclasses.replace(run, cfg=OmegaConf.create(OmegaConf.to_container(run.cfg, resolve=True)))
+
+
+def _child(run: Run) -> Result:
+    return run_one(run)
+
+
+def jobs_for(requested: int, n_runs: int) -> int:
+    """Worker processes: ``requested`` (0: one per core), never more than there are runs."""
+    cores = len(os.sched_getaffinity(0)) if hasattr(os, "sched_getaffinity") else (os.cpu_count() or 1)
+    return max(1, min(requested if requested > 0 else cores, n_runs))
+
+
+def execute(plan: Plan, cache: ResultCache | None, jobs: int = 0, progress: ProgressFn | None = None,
+            done: DoneFn | None = None) -> dict[str, Ran]:
+    """Every run of the plan: from the cache, or computed (module docstring)."""
+    out: dict[str, Ran] = {}
+    for run in plan.lookup_only:
+        if cache is not None:
+            found = cache.get(_scope(plan, run), run.cache_key())
+            if found.result is not None:
+                out[run.id] = Ran(_finish(run, found.result), found.reason)
+    compute = plan.compute
+    total = len(compute)
+    keys: dict[str, CacheKey] = {}
+    reasons: dict[str, str] = {}
+    todo: dict[str, list[Run]] = {}  # content address -> the runs that share it
+    for run in compute:
+        keys[run.id] = key = run.cache_key()
+        found = cache.get(_scope(plan, run), key) if cache is not None else None
+        if found is not None and found.result is not None:
+            out[run.id] = Ran(_finish(run, found.result), found.reason)
+            if done is not None:
+                done(run.id, out[run.id].result, found.reason, len(out), total)
+            continue
+        reasons[run.id] = found.reason if found is not None else "computed: cache=false"
+        todo.setdefault(key.value, []).append(run)
+
+    def store(run: Run, res: Result) -> None:
+        if cache is not None:
+            cache.put(_scope(plan, run), keys[run.id], res)
+        for other in todo[keys[run.id].value]:
+            out[other.id] = Ran(_finish(other, res), reasons[other.id])
+            if done is not None:
+                done(other.id, out[other.id].result, reasons[other.id], len(out), total)
+
+    first = [group[0] for group in todo.values()]
+    workers = jobs_for(jobs, len(first))
+    if workers <= 1:
+        for run in first:
+            store(run, run_one(run, progress))
+        return out
+    context = multiprocessing.get_context("fork" if sys.platform.startswith("linux") else "spawn")
+    with ProcessPoolExecutor(max_workers=workers, mp_context=context) as pool:
+        futures: dict[Future[Result], Run] = {pool.submit(_child, _portable(run)): run for run in first}
+        for future in as_completed(futures):
+            store(futures[future], future.result())
+    return out
+
+
+def _scope(plan: Plan, run: Run) -> str:
+    return f"{plan.key}/{run.id}"

@@ -6,27 +6,27 @@ point).
 
 Optional ``plant`` effects (``repro.plant.PlantEffects``: measurement noise, actuator saturation, Coulomb
 friction) sit between the controller and the model; without them the loop is exactly model + controller.
-A controller with a ``sample(t, q, qd, z)`` method (a sampled differentiator) is given each sample when the
-integrator asks for the input at a sample instant.
+The controller's ``sample(t, q, qd, z)`` is given each sample when the integrator asks for the input at a
+sample instant (a sampled differentiator keeps it; a continuous law ignores it).
 """
 
 from __future__ import annotations
 
-from typing import Any
-
 import numpy as np
 
-from repro.controllers.base import ControlOutput
+from repro.controllers.base import ControlOutput, Controller
+from repro.integrators.base import Jacobian
+from repro.models.base import Model
+from repro.plant import PlantEffects
 
 
 class ClosedLoop:
-    """Plant ``model`` under ``controller``: control(t, x) and dynamics(t, x, u)."""
+    """Plant ``model`` under ``controller``: control(t, x) and dynamics(t, x, u) (a ``System``)."""
 
-    def __init__(self, model: Any, controller: Any, plant: Any = None) -> None:
+    def __init__(self, model: Model, controller: Controller, plant: PlantEffects | None = None) -> None:
         self.model = model
         self.controller = controller
         self.plant = plant if plant is not None and plant.active else None
-        self._sample = getattr(controller, "sample", None)
         self.n = int(model.n)
         self.n_z = int(controller.n_z)
         self.n_x = 2 * self.n + self.n_z
@@ -57,8 +57,7 @@ class ClosedLoop:
     def control(self, t: float, x: np.ndarray) -> np.ndarray:
         """The controller's input at (t, x) (saturated by the plant, if it saturates)."""
         x = np.asarray(x, dtype=float)
-        if self._sample is not None:
-            self._sample(t, *self.split(self.measured(t, x)))
+        self.controller.sample(t, *self.split(self.measured(t, x)))
         u = self._control(t, x).u
         return u if self.plant is None else self.plant.applied(u)
 
@@ -76,3 +75,27 @@ class ClosedLoop:
         """x(t0) with the controller's own initial state."""
         z0 = self.controller.initial_state(t0, q0, qd0)
         return np.concatenate([np.asarray(q0, float), np.asarray(qd0, float), z0])
+
+    def stiff_jacobian(self) -> Jacobian | None:
+        """The stiff part of the loop's Jacobian from the model's spring matrices (None without them).
+
+        For ``x = [q, q', z]`` under a held input: ``d(q')/dq' = I``, ``d(q'')/dq ~ -M^-1 K_s`` and
+        ``d(q'')/dq' ~ -M^-1 C_s`` (the spring-damper terms, which carry the stiffness; the others are
+        left out, as is the controller state). An implicit method's Newton iterations converge with this
+        approximation; its error estimate does not depend on it.
+        """
+        springs = self.model.spring_matrices()
+        if springs is None:
+            return None
+        K_s, C_s = springs
+        n, n_x, model = self.n, self.n_x, self.model
+
+        def jac(t: float, x: np.ndarray) -> np.ndarray:
+            J = np.zeros((n_x, n_x))
+            J[:n, n:2 * n] = np.eye(n)
+            Minv = np.linalg.inv(model.mass_matrix(x[:n]))
+            J[n:2 * n, :n] = -Minv @ K_s
+            J[n:2 * n, n:2 * n] = -Minv @ C_s
+            return J
+
+        return jac

@@ -57,8 +57,8 @@ def job_row(job: Path) -> dict[str, Any]:
     statuses = []
     for path in found:
         metrics = json.loads(path.read_text())
-        for cid, entry in metrics.items():
-            if isinstance(entry, dict) and "status" in entry:
+        for cid, entry in metrics.get("claims", {}).items():
+            if entry.get("evaluated", True):
                 row[cid] = entry.get("value")
                 statuses.append(entry["status"])
         reasons = []

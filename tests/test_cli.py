@@ -100,18 +100,14 @@ def test_second_run_is_taken_from_the_cache(tmp_path: Path) -> None:
     assert "computed: cache=false" in forced.stderr
 
 
-@pytest.mark.slow
-def test_figure_that_cannot_be_drawn_is_reported(tmp_path: Path) -> None:
-    """A figure function that raises does not stop the run: it is named, the report says why, exit 3."""
+def test_unregistered_figure_kind_is_refused_before_work(tmp_path: Path) -> None:
+    """A figure kind is a registered short name: a dotted path (or anything else) is refused at plan time
+    with exit 2, naming the key and listing what is registered; nothing is simulated."""
     out = repro("paper=veldpaus1996", "experiment=fig3", "sim.duration=0.2",
                 "+paper.figures.fig3.kind=json.loads", f"results_dir={tmp_path}")
-    assert out.returncode == 3, out.stderr
-    assert "figures not drawn: fig3" in out.stderr
-    metrics = json.loads((tmp_path / "veldpaus1996" / "metrics.json").read_text())
-    assert "fig3" not in metrics["figures"]
-    assert metrics["figure_notes"]["fig3"][0].startswith("not drawn: TypeError")
-    assert "not drawn: TypeError" in (tmp_path / "veldpaus1996" / "REPORT.md").read_text()
-
+    assert out.returncode == 2, out.stderr
+    assert "paper.figures.fig3.kind" in out.stderr and "panels" in out.stderr
+    assert not (tmp_path / "veldpaus1996").exists()
 
 def test_all_papers_and_index(tmp_path: Path) -> None:
     """``paper=all`` runs every paper and writes results/README.md with one row per paper."""

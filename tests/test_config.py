@@ -14,7 +14,7 @@ from repro.cli import CONF_DIR
 from repro.config.schema import register
 from repro.experiments import build
 from repro.errors import UserError
-from repro.runner import merge_overrides, plan, user_overrides
+from repro.plan import make_plan, merge_overrides, user_overrides
 
 
 @pytest.fixture(autouse=True)
@@ -44,13 +44,13 @@ def test_paper_composes_with_all_groups() -> None:
 def test_experiment_overrides_then_command_line() -> None:
     """An experiment's overrides apply, and a command-line override of the same key wins."""
     base = cfg("paper=veldpaus1996")
-    planned = {p.name: p for p in plan(base, ["integrator.dt=0.005", "model.k=1.0"])}
+    planned = make_plan(base, ["integrator.dt=0.005", "model.k=1.0"]).runs
     assert planned["fig5"].cfg.integrator._target_.endswith("AdaptiveRK")
     assert planned["fig3"].cfg.integrator._target_.endswith("Euler")
-    assert all(p.cfg.integrator.dt == 0.005 for p in planned.values())
+    assert all(p.cfg.integrator.dt == 0.005 for p in planned.values() if p.kind == "simulate")
     assert all(p.cfg.model.k == 1.0 for p in planned.values())
     assert planned["fig8"].cfg.sim.duration == 40.0
-    swapped = {p.name: p for p in plan(base, ["integrator=rk4"])}
+    swapped = make_plan(base, ["integrator=rk4"]).runs
     assert all(p.cfg.integrator._target_.endswith("RK4") for p in swapped.values())
 
 
@@ -82,7 +82,7 @@ def test_unknown_paper_lists_what_exists() -> None:
 def test_unknown_experiment_lists_what_exists() -> None:
     """An unknown experiment id lists the paper's experiments."""
     with pytest.raises(UserError, match="fig3, fig4"):
-        plan(cfg("experiment=fig99"), [])
+        make_plan(cfg("experiment=fig99"), [])
 
 
 @pytest.mark.parametrize("override, key", [
@@ -99,4 +99,4 @@ def test_unknown_experiment_lists_what_exists() -> None:
 def test_meaningless_values_name_the_key(override: str, key: str) -> None:
     """Physically meaningless values fail before any work, naming the key."""
     with pytest.raises(UserError, match=key.replace(".", r"\.")):
-        plan(cfg("experiment=fig3", override), [override])
+        make_plan(cfg("experiment=fig3", override), [override])

@@ -12,7 +12,7 @@ from numpy.testing import assert_allclose
 
 from repro.cli import CONF_DIR
 from repro.config.schema import register
-from repro.experiments import simulate
+from repro.experiments import declare_closed_loop, run_closed_loop, simulate
 
 
 @pytest.fixture()
@@ -29,9 +29,17 @@ def test_extra_signals_join_the_run(cfg: object) -> None:
         return pd.DataFrame({"q_norm": np.linalg.norm(q, axis=1)}), {"samples": len(sol.t)}
 
     plain = simulate(cfg, "fig3")
-    res = simulate(cfg, "fig3", extra=extra)
+    res = run_closed_loop(cfg, "fig3", extra=extra)
     assert res.scalars["samples"] == len(res.data) == len(plain.data)
     assert list(res.data.columns) == [*plain.data.columns, "q_norm"]
     assert_allclose(res.data.drop(columns="q_norm").to_numpy(), plain.data.to_numpy(), rtol=0, atol=0)
     q = plain.data[["q1", "q2", "q3"]].to_numpy()  # the XY-table's three coordinates
     assert_allclose(res.data["q_norm"], np.linalg.norm(q, axis=1), rtol=1e-9)
+
+
+def test_declared_columns_are_the_run_columns(cfg: object) -> None:
+    """What the kind declares at plan time (one evaluation at the initial state) is what the run logs."""
+    declared = declare_closed_loop(cfg)
+    res = simulate(cfg, "fig3")
+    assert declared.columns == frozenset(res.data.columns)
+    assert declared.scalars == frozenset(res.scalars)

@@ -122,8 +122,11 @@ def test_summary() -> None:
     """summary() is the metrics.json entry, times rounded."""
     res = Result("e", pd.DataFrame({"t": [0.0]}), status="diverged", message="m",
                  wall_s=1.23456, sim_s=0.1234567)
-    assert res.summary() == {"status": "diverged", "wall_s": 1.235, "sim_s": 0.123457, "message": "m"}
-    assert not res.ok
+    assert res.summary() == {"status": "diverged", "expect": "ok", "wall_s": 1.235, "sim_s": 0.123457,
+                             "message": "m"}
+    assert not res.ok and not res.usable and not res.as_expected
+    expected = Result("e", pd.DataFrame({"t": [0.0]}), status="diverged", expect="diverged")
+    assert expected.usable and expected.as_expected
 
 
 # --------------------------------------------------------------------------------------------------

@@ -38,11 +38,11 @@ paper:
                   controller.reference_model=reduced]
     known:
       description: known-robot controller (sec. 2.A, eqs. 6-13) with the gains shared with the FAT run
-      kind: repro.papers.fat2010.simulate_known
+      kind: simulate_known
       overrides: [integrator=rk45, integrator.hold=false]
     known_paper_gains:
       description: known-robot controller (sec. 2.A) with the printed K_d = diag(0.1, 0.1), same start
-      kind: repro.papers.fat2010.simulate_known
+      kind: simulate_known
       overrides: [integrator=rk45, integrator.hold=false, "controller.K_d=[0.1,0.1]"]
 
   figures:

@@ -20,40 +20,40 @@ paper:
     Velocities: Dynamic Programming Approach. Journal of Robotics and Control (JRC), ISSN 2715-5072.
   experiments:
     aux02_case1:
-      kind: repro.papers.penafernandez_dcsv.simulate_dcsv
+      kind: simulate_dcsv
       description: law (1)+(2), K_p = 10, K_i = 0, K_d = 18; CASE 1 (K, C) = (1e11, 1e4)
       overrides: [controller=aux02, model.K=1.0e11, model.C=1.0e4, integrator=radau_hold]
     aux02_case2:
-      kind: repro.papers.penafernandez_dcsv.simulate_dcsv
+      kind: simulate_dcsv
       description: law (1)+(2); CASE 2 (K, C) = (9.025, 6.650)
       overrides: [controller=aux02, model.K=9.025, model.C=6.650, integrator=rk4]
     aux16_case1:
-      kind: repro.papers.penafernandez_dcsv.simulate_dcsv
+      kind: simulate_dcsv
       description: LPV-MPC (17)-(21), N = 2, N_p = 2; CASE 1
       overrides: [controller=lpv_mpc, controller.horizon=2, controller.polya_degree=2, model.K=1.0e11,
                   model.C=1.0e4, integrator=radau_hold]
     aux16_case2:
-      kind: repro.papers.penafernandez_dcsv.simulate_dcsv
+      kind: simulate_dcsv
       description: LPV-MPC (17)-(21), N = 2, N_p = 2; CASE 2
       overrides: [controller=lpv_mpc, controller.horizon=2, controller.polya_degree=2, model.K=9.025,
                   model.C=6.650, integrator=rk4]
     aux16N_case1:
-      kind: repro.papers.penafernandez_dcsv.simulate_dcsv
+      kind: simulate_dcsv
       description: LPV-MPC (17)-(21), N = 3, N_p = 5; CASE 1
       overrides: [controller=lpv_mpc, controller.horizon=3, controller.polya_degree=5, model.K=1.0e11,
                   model.C=1.0e4, integrator=radau_hold]
     aux16N_case2:
-      kind: repro.papers.penafernandez_dcsv.simulate_dcsv
+      kind: simulate_dcsv
       description: LPV-MPC (17)-(21), N = 3, N_p = 5; CASE 2
       overrides: [controller=lpv_mpc, controller.horizon=3, controller.polya_degree=5, model.K=9.025,
                   model.C=6.650, integrator=rk4]
     polya:
-      kind: repro.papers.penafernandez_dcsv.polya_example
+      kind: polya_example
       description: Theorem 1 and the P3 bound of Algorithm 1 on polynomials with known answers
 
   figures:
     fig5:
-      kind: repro.papers.penafernandez_dcsv.paths_3d
+      kind: paths_3d
       experiments: [aux02_case1, aux02_case2, aux16_case1, aux16_case2, aux16N_case1, aux16N_case2]
       labels: {aux02_case1: aux02 CASE 1, aux02_case2: aux02 CASE 2, aux16_case1: aux16 CASE 1,
                aux16_case2: aux16 CASE 2, aux16N_case1: aux16N CASE 1, aux16N_case2: aux16N CASE 2}
@@ -61,7 +61,7 @@ paper:
       end: [-0.4872, 0.256, 0.589]
       title: "Fig. 5: end-effector paths (world frame of the scene) and position errors"
     fig6:
-      kind: repro.papers.penafernandez_dcsv.violation_panels
+      kind: violation_panels
       experiments: [aux16_case1, aux16_case2, aux16N_case1, aux16N_case2]
       labels: {aux16_case1: aux16 CASE 1, aux16_case2: aux16 CASE 2, aux16N_case1: aux16N CASE 1,
                aux16N_case2: aux16N CASE 2}
@@ -70,12 +70,12 @@ paper:
         - {experiments: [aux16N_case1, aux16N_case2], title: "(b) aux16N (N = 3, N_p = 5); paper scale 1e-10"}
       title: "Fig. 6: kinematic-constraint violation ||A^T(q) q'||_inf"
     fig3:
-      kind: repro.papers.penafernandez_dcsv.stick_figures
+      kind: stick_figures
       experiments: [aux02_case2]
       times: [0.0, 0.4, 0.8, 1.2, 1.6, 2.0]
       title: "Fig. 3: aux02, CASE 2 (stick figures; the paper's CoppeliaSim snapshots)"
     fig4:
-      kind: repro.papers.penafernandez_dcsv.stick_figures
+      kind: stick_figures
       experiments: [aux16N_case1]
       times: [0.0, 0.4, 0.8, 1.2, 1.6, 2.0]
       title: "Fig. 4: aux16N (N = 3, N_p = 5), CASE 1 (stick figures)"

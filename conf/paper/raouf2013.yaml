@@ -39,32 +39,33 @@ paper:
       description: the same as fig8 with 5 % modal damping instead of 1 % (effect of the chosen damping)
       overrides: ["model.zeta=[0.05,0.05]"]
     alpha2_above:
-      kind: repro.papers.raouf2013.simulate_unstable
+      kind: simulate_unstable
+      expect: diverged
       description: alpha2 = 0.95 above the critical weight (the paper implies divergence); 0.1 ms samples
       overrides: [controller.alpha2=0.95, integrator.dt=1.0e-4, sim.duration=0.05]
     stability:
-      kind: repro.papers.raouf2013.stability
+      kind: stability
       description: eigenvalues of the linear internal dynamics against alpha, critical weights (props. 3-5)
     nyquist:
-      kind: repro.papers.raouf2013.nyquist_diagram
+      kind: nyquist_diagram
       description: Nyquist diagram of the link-2 linear part at alpha2 (fig. 6a)
     closed_loop:
-      kind: repro.papers.raouf2013.closed_loop
+      kind: closed_loop
       description: whole closed loop linearised at rest at the first vertex, against each weight (check of props. 3-5)
 
   figures:
     fig5:
       experiments: [fig8]
-      kind: repro.papers.raouf2013.triangle
+      kind: triangle
       title: "Fig. 5: desired workspace triangle, (a) Y_d vs X_d, (b) x_d(t), y_d(t) (vertices and timing chosen)"
     fig6:
       experiments: [nyquist, stability]
-      kind: repro.papers.raouf2013.fig6
+      kind: nyquist_eigenvalues
       paper_alpha_c: 0.92
       title: "Fig. 6: stability of link 2, (a) Nyquist diagram, (b) eigenvalues against alpha2"
     fig7:
       experiments: [stability]
-      kind: repro.papers.raouf2013.eigenvalues
+      kind: eigenvalues
       link: 1
       paper_alpha_c: 0.85
       title: "Fig. 7: stability of link 1, eigenvalues against alpha1"
@@ -120,7 +121,7 @@ paper:
         - {y: [u1, u2], ylabel: "torques [N m]"}
     closed_loop:
       experiments: [closed_loop]
-      kind: repro.papers.raouf2013.closed_loop_figure
+      kind: closed_loop_figure
       title: "Closed-loop check of the critical weights: the whole 8-state loop linearised at rest"
     alpha2_above:
       experiments: [alpha2_above]

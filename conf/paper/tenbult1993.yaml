@@ -24,137 +24,118 @@ paper:
     RT-manipulator: theoretical analysis, simulations and experiments. WFW report 93.178, Eindhoven
     University of Technology.
   experiments:
+    # Bases (abstract: never run themselves). Continuous control with the adaptive pair over the whole span
+    # (hold=false), reporting every 20 ms, atol 1e-6; tol. 1e-4 for the runs without initial errors, 1e-3 for
+    # the large initial errors with the time-varying Lambda(t) (3.5) over 50 s; the discrete-time runs hold
+    # the input over dt = 0.01 s with RK4 for the plant; the composite runs use LSODA (stiff motor row).
+    _continuous:
+      abstract: true
+      overrides: [integrator.hold=false, integrator.dt=0.02, integrator.rtol=1.0e-4, integrator.atol=1.0e-6,
+                  sim.initial=desired, sim.duration=20.0]
+    _large_errors:
+      abstract: true
+      base: _continuous
+      overrides: [integrator.rtol=1.0e-3, controller.lambda_schedule=time_varying, controller.t_max=10.0,
+                  "controller.Lambda_max=[20.0,20.0]", sim.initial=given, "sim.q0=[-3.0,-2.0,-2.0]",
+                  "sim.qd0=[0.5,0.0,0.0]", sim.duration=50.0]
+    _composite:
+      abstract: true
+      overrides: [controller.adaptation=composite, "controller.Gamma=[1.0,1.0,1.0,1.0]", integrator.method=LSODA]
+    _discrete:
+      abstract: true
+      overrides: [integrator=rk4, integrator.dt=0.01, integrator.hold=true, "controller.Lambda=[20.0,20.0]",
+                  sim.initial=desired, sim.duration=20.0]
     fig1:
       description: non-adaptive error system (2.9) (exact parameters), constant Lambda = 20, large initial errors, 20 s
-      overrides: [integrator.hold=false, integrator.dt=0.02, integrator.rtol=1.0e-4, integrator.atol=1.0e-6,
-                  controller.adaptation=none, "controller.p0=[3.0,3.0,15.0,5.0]", "controller.Lambda=[20.0,20.0]",
-                  sim.initial=given, "sim.q0=[-3.0,-2.0,-2.0]", "sim.qd0=[0.5,0.0,0.0]", sim.duration=20.0]
+      base: _continuous
+      overrides: [controller.adaptation=none, "controller.p0=[3.0,3.0,15.0,5.0]", "controller.Lambda=[20.0,20.0]",
+                  sim.initial=given, "sim.q0=[-3.0,-2.0,-2.0]", "sim.qd0=[0.5,0.0,0.0]"]
     fig3:
       description: as fig1 with the time-varying Lambda(t) (3.5), t_max = 10, Lambda_max = 20
-      overrides: [integrator.hold=false, integrator.dt=0.02, integrator.rtol=1.0e-4, integrator.atol=1.0e-6,
-                  controller.adaptation=none, "controller.p0=[3.0,3.0,15.0,5.0]",
+      base: _continuous
+      overrides: [controller.adaptation=none, "controller.p0=[3.0,3.0,15.0,5.0]",
                   controller.lambda_schedule=time_varying, controller.t_max=10.0, "controller.Lambda_max=[20.0,20.0]",
-                  sim.initial=given, "sim.q0=[-3.0,-2.0,-2.0]", "sim.qd0=[0.5,0.0,0.0]", sim.duration=20.0]
+                  sim.initial=given, "sim.q0=[-3.0,-2.0,-2.0]", "sim.qd0=[0.5,0.0,0.0]"]
     fig4:
       description: k = 10, no initial errors, p^(0) = 0, Lambda = 40, K_r = 20, Gamma = 10, tol 1e-4, direct, 20 s
-      overrides: [integrator.hold=false, integrator.dt=0.02, integrator.rtol=1.0e-4, integrator.atol=1.0e-6,
-                  sim.initial=desired, sim.duration=20.0]
+      base: _continuous
     fig5:
       description: k = 10, e(0) = [4, 2], e'(0) = [0, 1], Lambda(t) (3.5) t_max = 10, Lambda_max = 20, tol 1e-3, 50 s
-      overrides: [integrator.hold=false, integrator.dt=0.02, integrator.rtol=1.0e-3, integrator.atol=1.0e-6,
-                  controller.lambda_schedule=time_varying, controller.t_max=10.0, "controller.Lambda_max=[20.0,20.0]",
-                  sim.initial=given, "sim.q0=[-3.0,-2.0,-2.0]", "sim.qd0=[0.5,0.0,0.0]", sim.duration=50.0]
+      base: _large_errors
     fig6:
       description: k = 1e4, no initial errors, otherwise as fig4
-      overrides: [model.k=10000.0, integrator.hold=false, integrator.dt=0.02, integrator.rtol=1.0e-4,
-                  integrator.atol=1.0e-6, sim.initial=desired, sim.duration=20.0]
+      base: fig4
+      overrides: [model.k=10000.0]
     fig7:
       description: k = 1e4, large initial errors, otherwise as fig5
-      overrides: [model.k=10000.0, integrator.hold=false, integrator.dt=0.02, integrator.rtol=1.0e-3, integrator.atol=1.0e-6,
-                  controller.lambda_schedule=time_varying, controller.t_max=10.0, "controller.Lambda_max=[20.0,20.0]",
-                  sim.initial=given, "sim.q0=[-3.0,-2.0,-2.0]", "sim.qd0=[0.5,0.0,0.0]", sim.duration=50.0]
+      base: fig5
+      overrides: [model.k=10000.0]
     fig8:
       description: composite adaptation, Gamma = 1 (= 0.1 Gamma_direct), no initial errors, Lambda = 40, K_r = 20, 20 s
-      overrides: [controller.adaptation=composite, "controller.Gamma=[1.0,1.0,1.0,1.0]",
-                  integrator.method=LSODA, integrator.hold=false,
-                  integrator.dt=0.02, integrator.rtol=1.0e-4, integrator.atol=1.0e-6, sim.initial=desired,
-                  sim.duration=20.0]
+      base: _continuous
+      overrides: [controller.adaptation=composite, "controller.Gamma=[1.0,1.0,1.0,1.0]", integrator.method=LSODA]
     fig9:
       description: composite adaptation, Gamma = 1, large initial errors, otherwise as fig5
-      overrides: [controller.adaptation=composite, "controller.Gamma=[1.0,1.0,1.0,1.0]",
-                  integrator.method=LSODA, integrator.hold=false,
-                  integrator.dt=0.02, integrator.rtol=1.0e-3, integrator.atol=1.0e-6,
-                  controller.lambda_schedule=time_varying, controller.t_max=10.0, "controller.Lambda_max=[20.0,20.0]",
-                  sim.initial=given, "sim.q0=[-3.0,-2.0,-2.0]", "sim.qd0=[0.5,0.0,0.0]", sim.duration=50.0]
+      base: _large_errors
+      overrides: [controller.adaptation=composite, "controller.Gamma=[1.0,1.0,1.0,1.0]", integrator.method=LSODA]
     fig10_direct:
       description: fig10, direct adaptation without initial errors (the fig4 settings) over 50 s
-      overrides: [integrator.hold=false, integrator.dt=0.02, integrator.rtol=1.0e-4, integrator.atol=1.0e-6,
-                  sim.initial=desired, sim.duration=50.0]
+      base: fig4
+      overrides: [sim.duration=50.0]
     fig10_composite:
       description: fig10, composite adaptation without initial errors (the fig8 settings) over 50 s
-      overrides: [controller.adaptation=composite, "controller.Gamma=[1.0,1.0,1.0,1.0]",
-                  integrator.method=LSODA, integrator.hold=false,
-                  integrator.dt=0.02, integrator.rtol=1.0e-4, integrator.atol=1.0e-6, sim.initial=desired,
-                  sim.duration=50.0]
+      base: fig8
+      overrides: [sim.duration=50.0]
     fig12:
       description: weak differentiation a = 100, no initial errors, Lambda = 20, K_r = 20, Gamma = 10, 20 s
-      overrides: [controller.derivatives=weak, controller.a_weak=100.0, "controller.Lambda=[20.0,20.0]",
-                  integrator.hold=false, integrator.dt=0.02, integrator.rtol=1.0e-4, integrator.atol=1.0e-6,
-                  sim.initial=desired, sim.duration=20.0]
+      base: fig12_analytical
+      overrides: [controller.derivatives=weak, controller.a_weak=100.0]
     fig12_analytical:
       description: the fig12 settings with analytical derivatives (the reference of the weak-differentiation claim)
-      overrides: ["controller.Lambda=[20.0,20.0]", integrator.hold=false, integrator.dt=0.02,
-                  integrator.rtol=1.0e-4, integrator.atol=1.0e-6, sim.initial=desired, sim.duration=20.0]
+      base: _continuous
+      overrides: ["controller.Lambda=[20.0,20.0]"]
     fig13:
       description: weak differentiation a = 100, large initial errors, t_max = 10, Lambda_max = 20, 50 s
-      overrides: [controller.derivatives=weak, controller.a_weak=100.0, integrator.hold=false, integrator.dt=0.02,
-                  integrator.rtol=1.0e-3, integrator.atol=1.0e-6,
-                  controller.lambda_schedule=time_varying, controller.t_max=10.0, "controller.Lambda_max=[20.0,20.0]",
-                  sim.initial=given, "sim.q0=[-3.0,-2.0,-2.0]", "sim.qd0=[0.5,0.0,0.0]", sim.duration=50.0]
+      base: _large_errors
+      overrides: [controller.derivatives=weak, controller.a_weak=100.0]
     fig14:
       description: discrete time, input held over dt = 0.01 (ZOH), analytical derivatives, Lambda = 20, 20 s
-      overrides: [integrator=rk4, integrator.dt=0.01, integrator.hold=true, "controller.Lambda=[20.0,20.0]",
-                  sim.initial=desired, sim.duration=20.0]
+      base: _discrete
     fig15:
       description: discrete time plus Lagrange O(h^2) differentiation (C.7), k = 1000, Lambda = 10, K_r = 10, Gamma = 1, dt = 0.01
-      overrides: [integrator=rk4, integrator.dt=0.01, integrator.hold=true, model.k=1000.0,
-                  controller.derivatives=numerical, controller.numerical_method=lagrange,
-                  "controller.Lambda=[10.0,10.0]", "controller.K_r=[10.0,10.0,10.0]",
-                  "controller.Gamma=[1.0,1.0,1.0,1.0]", sim.initial=desired, sim.duration=20.0]
+      base: _discrete
+      overrides: [model.k=1000.0, controller.derivatives=numerical, controller.numerical_method=lagrange,
+                  "controller.Lambda=[10.0,10.0]", "controller.K_r=[10.0,10.0,10.0]", "controller.Gamma=[1.0,1.0,1.0,1.0]"]
     fig16:
       description: measurement noise V_w = 0.001 (seed 1) and saturation |F| <= 10 N, |M| <= 50 N m, Lambda = 20, ZOH at 0.01 s
-      overrides: [integrator=rk4, integrator.dt=0.01, integrator.hold=true, "controller.Lambda=[20.0,20.0]",
-                  plant.noise_std=0.001, plant.noise_seed=1, plant.noise_dt=0.01, "plant.saturation=[10.0,50.0]",
-                  sim.initial=desired, sim.duration=20.0]
-    fig16_seed2:
-      description: fig16 with the noise realisation of seed 2 (the realisations 2-5 beside the run of record, seed 1)
-      overrides: [integrator=rk4, integrator.dt=0.01, integrator.hold=true, "controller.Lambda=[20.0,20.0]",
-                  plant.noise_std=0.001, plant.noise_seed=2, plant.noise_dt=0.01, "plant.saturation=[10.0,50.0]",
-                  sim.initial=desired, sim.duration=20.0]
-    fig16_seed3:
-      description: fig16 with the noise realisation of seed 3 (the realisations 2-5 beside the run of record, seed 1)
-      overrides: [integrator=rk4, integrator.dt=0.01, integrator.hold=true, "controller.Lambda=[20.0,20.0]",
-                  plant.noise_std=0.001, plant.noise_seed=3, plant.noise_dt=0.01, "plant.saturation=[10.0,50.0]",
-                  sim.initial=desired, sim.duration=20.0]
-    fig16_seed4:
-      description: fig16 with the noise realisation of seed 4 (the realisations 2-5 beside the run of record, seed 1)
-      overrides: [integrator=rk4, integrator.dt=0.01, integrator.hold=true, "controller.Lambda=[20.0,20.0]",
-                  plant.noise_std=0.001, plant.noise_seed=4, plant.noise_dt=0.01, "plant.saturation=[10.0,50.0]",
-                  sim.initial=desired, sim.duration=20.0]
-    fig16_seed5:
-      description: fig16 with the noise realisation of seed 5 (the realisations 2-5 beside the run of record, seed 1)
-      overrides: [integrator=rk4, integrator.dt=0.01, integrator.hold=true, "controller.Lambda=[20.0,20.0]",
-                  plant.noise_std=0.001, plant.noise_seed=5, plant.noise_dt=0.01, "plant.saturation=[10.0,50.0]",
-                  sim.initial=desired, sim.duration=20.0]
+      base: _discrete
+      # this reconstruction's seed-1 run diverges (NOTES.md, fig16: the unprojected gradient law winds up p^4
+      # while the input saturates); declared, so that it is reported as such and the claims judge it
+      expect: diverged
+      overrides: [plant.noise_std=0.001, plant.noise_seed=1, plant.noise_dt=0.01, "plant.saturation=[10.0,50.0]"]
+    fig16_seed:
+      description: fig16 with the noise realisation of seed {plant.noise_seed} (realisations 2-5 beside the run of record, seed 1)
+      base: fig16
+      expect: ok
+      grid: {plant.noise_seed: [2, 3, 4, 5]}
+      id: "fig16_seed{plant.noise_seed}"
     fig16_noise:
       description: fig16 with the measurement noise only (no saturation)
-      overrides: [integrator=rk4, integrator.dt=0.01, integrator.hold=true, "controller.Lambda=[20.0,20.0]",
-                  plant.noise_std=0.001, plant.noise_seed=1, plant.noise_dt=0.01, sim.initial=desired,
-                  sim.duration=20.0]
+      base: _discrete
+      overrides: [plant.noise_std=0.001, plant.noise_seed=1, plant.noise_dt=0.01]
     fig16_saturation:
       description: fig16 with the actuator saturation only (no noise)
-      overrides: [integrator=rk4, integrator.dt=0.01, integrator.hold=true, "controller.Lambda=[20.0,20.0]",
-                  "plant.saturation=[10.0,50.0]", sim.initial=desired, sim.duration=20.0]
+      base: _discrete
+      overrides: ["plant.saturation=[10.0,50.0]"]
     fig17:
       description: Coulomb friction 0.5 sign(q') on each coordinate in the plant only, Lambda = 20, 20 s
-      overrides: ["controller.Lambda=[20.0,20.0]", "plant.coulomb=[0.5,0.5,0.5]", integrator.hold=false,
-                  integrator.dt=0.02, integrator.rtol=1.0e-4, integrator.atol=1.0e-6, sim.initial=desired,
-                  sim.duration=20.0]
-    sweep_k100:
-      description: the k sweep (sec. 3.2.1), k = 100.0, otherwise as fig5 (k = 10) and fig7 (k = 1e4)
-      overrides: [model.k=100.0, integrator.hold=false, integrator.dt=0.02, integrator.rtol=1.0e-3, integrator.atol=1.0e-6,
-                  controller.lambda_schedule=time_varying, controller.t_max=10.0, "controller.Lambda_max=[20.0,20.0]",
-                  sim.initial=given, "sim.q0=[-3.0,-2.0,-2.0]", "sim.qd0=[0.5,0.0,0.0]", sim.duration=50.0]
-    sweep_k1000:
-      description: the k sweep (sec. 3.2.1), k = 1000.0, otherwise as fig5 (k = 10) and fig7 (k = 1e4)
-      overrides: [model.k=1000.0, integrator.hold=false, integrator.dt=0.02, integrator.rtol=1.0e-3, integrator.atol=1.0e-6,
-                  controller.lambda_schedule=time_varying, controller.t_max=10.0, "controller.Lambda_max=[20.0,20.0]",
-                  sim.initial=given, "sim.q0=[-3.0,-2.0,-2.0]", "sim.qd0=[0.5,0.0,0.0]", sim.duration=50.0]
-    sweep_k100000:
-      description: the k sweep (sec. 3.2.1), k = 100000.0, otherwise as fig5 (k = 10) and fig7 (k = 1e4)
-      overrides: [model.k=100000.0, integrator.hold=false, integrator.dt=0.02, integrator.rtol=1.0e-3, integrator.atol=1.0e-6,
-                  controller.lambda_schedule=time_varying, controller.t_max=10.0, "controller.Lambda_max=[20.0,20.0]",
-                  sim.initial=given, "sim.q0=[-3.0,-2.0,-2.0]", "sim.qd0=[0.5,0.0,0.0]", sim.duration=50.0]
+      base: _continuous
+      overrides: ["controller.Lambda=[20.0,20.0]", "plant.coulomb=[0.5,0.5,0.5]"]
+    sweep_k:
+      description: the k sweep (sec. 3.2.1), k = {model.k}, otherwise as fig5 (k = 10) and fig7 (k = 1e4)
+      base: fig5
+      grid: {model.k: [10.0, 100.0, 1000.0, 10000.0, 100000.0]}
+      id: "sweep_k{model.k}"
 
   # Four panels as the report draws them (tracking error, reference velocity error, inputs, estimates),
   # with the printed axis ranges where the scan kept them (NOTES.md, "Figures").
@@ -221,12 +202,12 @@ paper:
       panels: *panels5
     fig10:
       experiments: [fig10_direct, fig10_composite]
-      kind: repro.papers.tenbult1993.compare_estimates
+      kind: compare_estimates
       labels: ["direct (Gamma = 10)", "composite (Gamma = 1)"]
       title: "Fig. 10: parameter estimates, direct and composite adaptation, no initial errors"
     fig11:
       experiments: [fig5, fig9]
-      kind: repro.papers.tenbult1993.compare_estimates
+      kind: compare_estimates
       labels: ["direct (Gamma = 10)", "composite (Gamma = 1)"]
       title: "Fig. 11: parameter estimates, direct and composite adaptation, large initial errors"
     fig12:
@@ -266,8 +247,8 @@ paper:
         - {y: [u1, u2], ylabel: "Input F [N], M [N m]", paper_ylim: [-50.0, 50.0]}
         - {y: [p1_hat, p2_hat, p3_hat, p4_hat], ylabel: "Estimated parameters", paper_ylim: [-20.0, 40.0]}
     fig16_realisations:
-      experiments: [fig16, fig16_seed2, fig16_seed3, fig16_seed4, fig16_seed5]
-      kind: repro.papers.tenbult1993.compare_estimates
+      experiments: [fig16, fig16_seed]
+      kind: compare_estimates
       labels: ["seed 1 (fig16)", "seed 2", "seed 3", "seed 4", "seed 5"]
       ylims: [[-5.0, 45.0], [-30.0, 5.0], [0.0, 16.0], [-100.0, 300.0]]
       title: "Fig. 16 (noise realisations): estimates with noise V_w = 0.001 and saturation, seeds 1-5"
@@ -292,8 +273,7 @@ paper:
         - {y: [u1, u2], ylabel: "Input F [N], M [N m]", paper_ylim: [-100.0, 100.0]}
         - {y: [p1_hat, p2_hat, p3_hat, p4_hat], ylabel: "Estimated parameters"}
     sweep_k:
-      experiments: [fig5, sweep_k100, sweep_k1000, fig7, sweep_k100000]
-      kind: repro.papers.tenbult1993.sweep_k
-      k: [10.0, 100.0, 1000.0, 10000.0, 100000.0]
+      experiments: [sweep_k]
+      kind: sweep_k
       t_min: 40.0
       title: "Sec. 3.2.1: tracking errors after the transient (t >= 40 s) and p^3 + p^4 against k (large initial errors)"

@@ -74,11 +74,23 @@ PlantConf = schema_for(PlantEffects, "PlantConf")
 
 @dataclass
 class ExperimentConf:
-    """One experiment of a paper: its kind and the overrides that compose it from the groups."""
+    """One experiment of a paper (repro.plan expands bases and grids).
 
-    kind: str = "simulate"
+    ``base`` names an experiment whose kind, overrides and expectation this one starts from (its own
+    overrides apply on top, key by key); ``grid`` maps override keys to value lists and expands to one run
+    per combination, with ids from the ``id`` template (``"sweep_k{model.k}"``; default
+    ``<name>_<value>...``), and the experiment's name stands for the set; ``abstract`` experiments are
+    only bases; ``expect: diverged`` says the run's point is to diverge.
+    """
+
+    kind: Optional[str] = None  # a registered experiment kind; default: the base's, else "simulate"
     overrides: list[str] = field(default_factory=list)
     description: str = ""
+    base: Optional[str] = None
+    grid: dict[str, list[Any]] = field(default_factory=dict)
+    id: Optional[str] = None
+    expect: Optional[str] = None  # "ok" (default) or "diverged"
+    abstract: bool = False
 
 
 @dataclass
@@ -109,6 +121,9 @@ class RootConf:
     results_dir: str = "results"
     cache: bool = True  # reuse a Result whose configuration, code and dependencies are unchanged
     cache_dir: str = ".repro-cache"
+    sensitivity: bool = False  # rerun the claims under every declared alternative reading (SENSITIVITY.md)
+    jobs: int = 0  # experiments run in parallel processes; 0: one per core
+    max_samples: int = 2_000_000  # refuse an experiment longer than this many samples (sim.duration/dt)
 
 
 #: the groups whose options are built with ``_target_``

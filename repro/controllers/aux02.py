@@ -25,7 +25,7 @@ from typing import Any
 
 import numpy as np
 
-from repro.controllers.base import ControlOutput
+from repro.controllers.base import ContinuousLaw, ControlOutput
 
 
 def hat(w: np.ndarray) -> np.ndarray:
@@ -158,7 +158,7 @@ def check_gains(K_p: float, K_d: float, K_i: float, damping: float) -> None:
 
 
 @dataclass(frozen=True)
-class Aux02:
+class Aux02(ContinuousLaw):
     """Law (1) + (2) with the printed gains K_p = 10, K_i = 0, K_d = 18 (sec. V)."""
 
     model: Any

@@ -25,6 +25,11 @@ class Controller(Protocol):
     """Interface of a control law with optional internal state."""
 
     n_z: int
+    #: True when the law differentiates its samples (it must be sampled: ``integrator.hold=true``)
+    needs_hold: bool
+
+    def sample(self, t: float, q: np.ndarray, qd: np.ndarray, z: np.ndarray) -> None:
+        """Take the measurement of a sample instant (a sampled differentiator); most laws ignore it."""
 
     def initial_state(self, t0: float, q0: np.ndarray, qd0: np.ndarray) -> np.ndarray:
         """z(t0) for a run starting at (q0, qd0)."""
@@ -37,3 +42,12 @@ class Controller(Protocol):
 
     def desired_state(self, t: float) -> tuple[np.ndarray, np.ndarray]:
         """Motor coordinates and velocities (q, q') on the desired motion at time t."""
+
+
+class ContinuousLaw:
+    """Mixin of the laws that need no sampling: ``needs_hold`` False, ``sample`` ignores samples."""
+
+    needs_hold = False
+
+    def sample(self, t: float, q: np.ndarray, qd: np.ndarray, z: np.ndarray) -> None:
+        """A continuous law keeps no samples."""

@@ -31,7 +31,7 @@ from scipy.interpolate import CubicSpline
 
 from repro.analysis.periodic import periodic_linear, periodic_shooting
 from repro.analysis.reference_equation import PerfectTrackingReference
-from repro.controllers.base import ControlOutput
+from repro.controllers.base import ContinuousLaw, ControlOutput
 
 _REFERENCES = ("online", "periodic")
 
@@ -84,7 +84,7 @@ def _gain(name: str, values: Any, size: int) -> np.ndarray:
 
 
 @dataclass(frozen=True)
-class DirectCRCTC:
+class DirectCRCTC(ContinuousLaw):
     """Direct CRCTC of a model with end-effector coordinates (Lammerts 1993; Veldpaus 1996 eqs. 5-10).
 
     Parameters

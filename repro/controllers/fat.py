@@ -45,7 +45,7 @@ import numpy as np
 from scipy.linalg import solve_continuous_lyapunov
 
 from repro.analysis.fourier import _check_n_terms, _check_period, fourier_basis, fourier_basis_derivative
-from repro.controllers.base import ControlOutput
+from repro.controllers.base import ContinuousLaw, ControlOutput
 from repro.controllers.known_robot import (diag_gain, joint_desired_state, joint_reference,
                                            joint_reference_rates, matching_matrices, positive)
 
@@ -53,7 +53,7 @@ _NAMES = ("D", "C", "g", "h")
 
 
 @dataclass(frozen=True)
-class FATAdaptive:
+class FATAdaptive(ContinuousLaw):
     """Sec. 2.B FAT-based adaptive controller (eqs. 14, 16, 20, 23, 25).
 
     Parameters

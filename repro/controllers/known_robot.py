@@ -37,7 +37,7 @@ from typing import Any
 
 import numpy as np
 
-from repro.controllers.base import ControlOutput
+from repro.controllers.base import ContinuousLaw, ControlOutput
 
 
 def diag_gain(name: str, values: Any, size: int) -> np.ndarray:
@@ -116,7 +116,7 @@ def matching_matrices(J: np.ndarray, B: np.ndarray, K: np.ndarray, J_r: np.ndarr
 
 
 @dataclass(frozen=True)
-class KnownRobot:
+class KnownRobot(ContinuousLaw):
     """Sec. 2.A controller (eqs. 6-13) for the flexible-joint arm with known D, C, g.
 
     Parameters

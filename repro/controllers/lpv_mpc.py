@@ -49,7 +49,7 @@ import numpy as np
 from repro.analysis.lpv import barycentric, combine, discretize, scheduling_bounds
 from repro.analysis.polya import implied_rows, multinomial, polya_cvxpy_constraints, polya_transform
 from repro.controllers.aux02 import auxiliary_law, check_gains, inner_loop, pose, task_state
-from repro.controllers.base import ControlOutput
+from repro.controllers.base import ContinuousLaw, ControlOutput
 
 Exponent = tuple[int, ...]
 
@@ -306,7 +306,7 @@ def link_inverse_inertia(model: Any, q: np.ndarray) -> float:
 
 
 @dataclass(frozen=True)
-class LPVMPC:
+class LPVMPC(ContinuousLaw):
     """Sampled controller: law (1) with eta = eta_aux (2) + v_0 of :class:`PolyaLPVMPC` (aux16, aux16N).
 
     The per-step solve statistics are kept in ``log`` (sample time -> stats) for the experiment.

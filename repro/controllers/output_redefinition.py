@@ -38,7 +38,7 @@ from typing import Any
 
 import numpy as np
 
-from repro.controllers.base import ControlOutput
+from repro.controllers.base import ContinuousLaw, ControlOutput
 from repro.controllers.known_robot import positive
 from repro.trajectories.virtual_space import QuasiStaticReference, quasi_static_reference
 
@@ -76,7 +76,7 @@ class DesiredOutputs:
 
 
 @dataclass(frozen=True)
-class OutputRedefinition:
+class OutputRedefinition(ContinuousLaw):
     """Laws (26)-(27) and (35)-(36) of raouf2013 for ``TwoFlexibleLink``.
 
     Parameters

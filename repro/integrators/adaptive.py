@@ -9,52 +9,23 @@ The methods are scipy's explicit embedded Runge-Kutta pairs (RK45, RK23, DOP853)
 stiffness-switching ones (Radau IIA of order 5, BDF, LSODA) for stiff closed loops: a very stiff joint
 spring (penafernandez_dcsv CASE 1), the fast mode that the hierarchical laws of raouf2013 leave, the
 stiff motor row of tenbult1993's composite adaptation. An implicit method needs the Jacobian of the
-closed loop: when the model exposes ``spring_matrices() -> (K_s, C_s)`` (its stiffness and damping
-matrices) the stiff part ``d q''/dq ~ -M^-1 K_s``, ``d q''/dq' ~ -M^-1 C_s`` is supplied (:func:`spring_jacobian`);
-otherwise scipy estimates it by finite differences.
+closed loop: the system's ``stiff_jacobian()`` supplies its stiff part (``repro.simulation.ClosedLoop``:
+``d q''/dq ~ -M^-1 K_s``, ``d q''/dq' ~ -M^-1 C_s`` from the model's ``spring_matrices``); when it has
+none, scipy estimates the Jacobian by finite differences.
 """
 
 from __future__ import annotations
 
 from dataclasses import dataclass
-from typing import Callable
 
 import numpy as np
 from scipy.integrate import solve_ivp
 
-from repro.integrators.base import ProgressFn, Recorder, Solution, System, sample_times
+from repro.integrators.base import Jacobian, ProgressFn, Recorder, Solution, System, sample_times
 
 _EXPLICIT = ("RK45", "RK23", "DOP853")
 _IMPLICIT = ("Radau", "BDF", "LSODA")
 _METHODS = _EXPLICIT + _IMPLICIT
-
-Jacobian = Callable[[float, np.ndarray], np.ndarray]
-
-
-def spring_jacobian(system: System) -> Jacobian | None:
-    """The stiff part of the closed loop's Jacobian, when the plant's model exposes ``spring_matrices``.
-
-    For ``x = [q, q', z]`` under a held input: ``d(q')/dq' = I``, ``d(q'')/dq ~ -M^-1 K_s`` and
-    ``d(q'')/dq' ~ -M^-1 C_s`` (the spring-damper terms, which carry the stiffness; the others are left
-    out, as is the controller state). An implicit method's Newton iterations converge with this
-    approximation; its error estimate does not depend on it. None (scipy's finite differences) when the
-    model has no ``spring_matrices``.
-    """
-    model = getattr(system, "model", None)
-    if model is None or not hasattr(model, "spring_matrices"):
-        return None
-    n = int(model.n)
-    K_s, C_s = model.spring_matrices()
-
-    def jac(t: float, x: np.ndarray) -> np.ndarray:
-        J = np.zeros((system.n_x, system.n_x))
-        J[:n, n:2 * n] = np.eye(n)
-        Minv = np.linalg.inv(model.mass_matrix(x[:n]))
-        J[n:2 * n, :n] = -Minv @ K_s
-        J[n:2 * n, n:2 * n] = -Minv @ C_s
-        return J
-
-    return jac
 
 
 @dataclass(frozen=True)
@@ -106,7 +77,7 @@ class AdaptiveRK:
         """``jac=`` for an implicit method when the model supplies its spring matrices; else nothing."""
         if self.method not in _IMPLICIT:
             return {}
-        jac = spring_jacobian(system)
+        jac = system.stiff_jacobian()
         return {} if jac is None else {"jac": jac}
 
     def _continuous(self, system: System, x0: np.ndarray, times: np.ndarray, rec: Recorder,

@@ -15,6 +15,9 @@ from typing import Callable, Protocol
 import numpy as np
 
 
+Jacobian = Callable[[float, np.ndarray], np.ndarray]
+
+
 class System(Protocol):
     """A closed loop: plant and controller state in one vector."""
 
@@ -27,8 +30,22 @@ class System(Protocol):
     def dynamics(self, t: float, x: np.ndarray, u: np.ndarray) -> np.ndarray:
         """x' for the input u."""
 
+    def stiff_jacobian(self) -> Jacobian | None:
+        """The stiff part of d x'/d x (for an implicit method's Newton iterations), or None."""
+
 
 ProgressFn = Callable[[float], None]
+
+
+class Integrator(Protocol):
+    """What an experiment asks of an integrator (every ``conf/integrator/*.yaml`` builds one)."""
+
+    dt: float  # [s] sample interval of the controller and of the logged samples
+    hold: bool  # zero-order hold of the input over each sample interval
+
+    def integrate(self, system: System, x0: np.ndarray, t0: float, t1: float,
+                  progress: ProgressFn | None = None) -> "Solution":
+        """Samples of the run from t0 to t1."""
 
 
 @dataclass(frozen=True)

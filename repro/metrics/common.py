@@ -6,7 +6,7 @@ from typing import Mapping, Sequence
 
 import numpy as np
 
-from repro.metrics import metric, need
+from repro.metrics import Experiment, Scalar, Signal, Signals, metric, need
 from repro.results import Result
 
 
@@ -29,7 +29,7 @@ def norm_of(res: Result, signals: Sequence[str]) -> np.ndarray:
 
 
 @metric("max_abs")
-def max_abs(results: Mapping[str, Result], experiment: str, signals: Sequence[str],
+def max_abs(results: Mapping[str, Result], experiment: Experiment, signals: Signals,
             t_min: float | None = None, t_max: float | None = None, scale: float = 1.0) -> float:
     """max over the window of the norm of ``signals`` (times ``scale``)."""
     res = need(results, experiment)
@@ -37,8 +37,8 @@ def max_abs(results: Mapping[str, Result], experiment: str, signals: Sequence[st
 
 
 @metric("ratio_of_max_abs")
-def ratio_of_max_abs(results: Mapping[str, Result], numerator: str, denominator: str,
-                     signals: Sequence[str], t_min: float | None = None,
+def ratio_of_max_abs(results: Mapping[str, Result], numerator: Experiment, denominator: Experiment,
+                     signals: Signals, t_min: float | None = None,
                      t_max: float | None = None) -> float:
     """max|signals| of one experiment over that of another, on the same window."""
     return (max_abs(results, numerator, signals, t_min, t_max)
@@ -46,7 +46,7 @@ def ratio_of_max_abs(results: Mapping[str, Result], numerator: str, denominator:
 
 
 @metric("decay_ratio")
-def decay_ratio(results: Mapping[str, Result], experiment: str, signals: Sequence[str],
+def decay_ratio(results: Mapping[str, Result], experiment: Experiment, signals: Signals,
                 early: Sequence[float], late: Sequence[float]) -> float:
     """max|signals| in the late window over max|signals| in the early window (< 1: decaying)."""
     return (max_abs(results, experiment, signals, late[0], late[1])
@@ -62,8 +62,8 @@ def _distances(res: Result, point: Sequence[float], x: str, y: str, t_min: float
 
 
 @metric("closest_approach_time")
-def closest_approach_time(results: Mapping[str, Result], experiment: str, point: Sequence[float],
-                          x: str = "x", y: str = "y", t_min: float | None = None,
+def closest_approach_time(results: Mapping[str, Result], experiment: Experiment, point: Sequence[float],
+                          x: Signal = "x", y: Signal = "y", t_min: float | None = None,
                           t_max: float | None = None) -> float:
     """Time [s] at which the path (x, y) comes closest to ``point`` in the window."""
     t, dist = _distances(need(results, experiment), point, x, y, t_min, t_max)
@@ -71,8 +71,8 @@ def closest_approach_time(results: Mapping[str, Result], experiment: str, point:
 
 
 @metric("closest_approach_distance")
-def closest_approach_distance(results: Mapping[str, Result], experiment: str, point: Sequence[float],
-                              x: str = "x", y: str = "y", t_min: float | None = None,
+def closest_approach_distance(results: Mapping[str, Result], experiment: Experiment, point: Sequence[float],
+                              x: Signal = "x", y: Signal = "y", t_min: float | None = None,
                               t_max: float | None = None) -> float:
     """Smallest distance [m] of the path (x, y) to ``point`` in the window."""
     _, dist = _distances(need(results, experiment), point, x, y, t_min, t_max)
@@ -88,8 +88,8 @@ def fit_circle(x: np.ndarray, y: np.ndarray) -> tuple[float, float, float]:
 
 
 @metric("circle_fit")
-def circle_fit(results: Mapping[str, Result], experiment: str, quantity: str, x: str = "x",
-               y: str = "y", t_min: float | None = None, t_max: float | None = None) -> float:
+def circle_fit(results: Mapping[str, Result], experiment: Experiment, quantity: str, x: Signal = "x",
+               y: Signal = "y", t_min: float | None = None, t_max: float | None = None) -> float:
     """Centre ``center_x``/``center_y`` [m] or ``radius`` [m] of the circle fitted to the path."""
     res = need(results, experiment)
     mask = window(res, t_min, t_max)
@@ -100,8 +100,43 @@ def circle_fit(results: Mapping[str, Result], experiment: str, quantity: str, x:
     return values[quantity]
 
 
+@metric("max_abs_each")
+def max_abs_each(results: Mapping[str, Result], experiment: Experiment, signals: Signals,
+                 t_min: float | None = None, t_max: float | None = None) -> float:
+    """max over the window and over the named columns of |signal| (each column separately)."""
+    res = need(results, experiment)
+    mask = window(res, t_min, t_max)
+    return float(np.max(np.abs(res.data[list(signals)].to_numpy()[mask])))
+
+
+@metric("signal_range_fraction_inside")
+def signal_range_fraction_inside(results: Mapping[str, Result], experiment: Experiment, signal: Signal,
+                                 low: float, high: float) -> float:
+    """Fraction of the samples of ``signal`` inside [low, high] (1: the printed axis range bounds it)."""
+    v = need(results, experiment).data[signal].to_numpy()
+    return float(np.mean((v >= low) & (v <= high)))
+
+
+@metric("signal_min")
+def signal_min(results: Mapping[str, Result], experiment: Experiment, signal: Signal) -> float:
+    """Minimum of a column."""
+    return float(np.min(need(results, experiment).data[signal].to_numpy()))
+
+
+@metric("signal_max")
+def signal_max(results: Mapping[str, Result], experiment: Experiment, signal: Signal) -> float:
+    """Maximum of a column."""
+    return float(np.max(need(results, experiment).data[signal].to_numpy()))
+
+
+@metric("initial_value")
+def initial_value(results: Mapping[str, Result], experiment: Experiment, signal: Signal) -> float:
+    """Value of a column at the first sample."""
+    return float(need(results, experiment).data[signal].to_numpy()[0])
+
+
 @metric("rms_difference")
-def rms_difference(results: Mapping[str, Result], a: str, b: str, signals: Sequence[str],
+def rms_difference(results: Mapping[str, Result], a: Experiment, b: Experiment, signals: Signals,
                    t_min: float | None = None, t_max: float | None = None) -> float:
     """RMS over the window of the difference of ``signals`` between two experiments (same times)."""
     ra, rb = need(results, a), need(results, b)
@@ -112,15 +147,15 @@ def rms_difference(results: Mapping[str, Result], a: str, b: str, signals: Seque
 
 
 @metric("scalar")
-def scalar(results: Mapping[str, Result], experiment: str, name: str, index: int | None = None) -> float:
+def scalar(results: Mapping[str, Result], experiment: Experiment, name: Scalar, index: int | None = None) -> float:
     """A stored scalar of a Result (an entry of it when it is a list)."""
     value = need(results, experiment).scalars[name]
     return float(value[index] if index is not None else value)
 
 
 @metric("error_ratio")
-def error_ratio(results: Mapping[str, Result], experiment: str, numerator: Sequence[str],
-                denominator: Sequence[str], t_min: float | None = None,
+def error_ratio(results: Mapping[str, Result], experiment: Experiment, numerator: Signals,
+                denominator: Signals, t_min: float | None = None,
                 t_max: float | None = None) -> float:
     """max|numerator signals| over max|denominator signals| in one experiment's window."""
     return (max_abs(results, experiment, numerator, t_min, t_max)

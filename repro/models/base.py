@@ -13,7 +13,53 @@ the first kind, which makes the skew-symmetry hold by construction.
 
 from __future__ import annotations
 
+from typing import Protocol, runtime_checkable
+
 import numpy as np
+
+
+class Model(Protocol):
+    """The model contract (DESIGN.md, "Model"): M(q) q'' + C(q, q') q' + forces(q, q') = H(q) u."""
+
+    n: int  # generalised coordinates
+    m: int  # inputs
+    output_names: tuple[str, ...]  # names of the entries of output(q)
+
+    def mass_matrix(self, q: np.ndarray) -> np.ndarray:
+        """M(q), (n, n), symmetric positive definite."""
+
+    def coriolis_matrix(self, q: np.ndarray, qd: np.ndarray) -> np.ndarray:
+        """C(q, q'), (n, n), with d/dt M - 2 C skew-symmetric."""
+
+    def forces(self, q: np.ndarray, qd: np.ndarray) -> np.ndarray:
+        """Everything but the inputs (stiffness, damping, gravity, friction), (n,)."""
+
+    def input_matrix(self, q: np.ndarray) -> np.ndarray:
+        """H(q), (n, m)."""
+
+    def output(self, q: np.ndarray) -> np.ndarray:
+        """The task-space output (end-effector position)."""
+
+    def accelerations(self, q: np.ndarray, qd: np.ndarray, u: np.ndarray) -> np.ndarray:
+        """Forward dynamics q''."""
+
+    def signals(self, q: np.ndarray, qd: np.ndarray) -> dict[str, float]:
+        """Named quantities worth logging at one sample (deformations, velocities)."""
+
+    def spring_matrices(self) -> tuple[np.ndarray, np.ndarray] | None:
+        """(K_s, C_s), the stiff spring and damper matrices, or None when nothing is stiff."""
+
+
+@runtime_checkable
+class EndEffectorCoordinates(Protocol):
+    """A model whose motor coordinates follow from end-effector coordinates (an initial state given as
+    ``sim.p0``)."""
+
+    def from_end_effector(self, p: np.ndarray) -> np.ndarray:
+        """Motor coordinates of the end-effector coordinates p."""
+
+    def psi_jacobian(self, p: np.ndarray) -> np.ndarray:
+        """d q / d p at p."""
 
 
 def christoffel_coriolis(dM: np.ndarray, qd: np.ndarray) -> np.ndarray:
@@ -77,6 +123,10 @@ class MechanicalModel:
 
     def input_matrix(self, q: np.ndarray) -> np.ndarray:  # pragma: no cover - interface
         raise NotImplementedError
+
+    def spring_matrices(self) -> tuple[np.ndarray, np.ndarray] | None:
+        """No stiff spring by default (a model with one overrides this)."""
+        return None
 
 
 def require_positive(name: str, value: float, *, allow_zero: bool = False) -> None:

@@ -8,7 +8,9 @@ import numpy as np
 import pytest
 from numpy.testing import assert_allclose
 
+from repro.controllers.base import ContinuousLaw, ControlOutput
 from repro.integrators import RK4, AdaptiveRK, Euler, Solution
+from repro.simulation import ClosedLoop
 
 LOG10 = float(np.log(10.0))
 
@@ -32,6 +34,10 @@ class Oscillator:
         """(q', q'') = (q', -q)."""
         return np.array([x[1], -x[0]])
 
+    def stiff_jacobian(self) -> None:
+        """No analytic stiff part: scipy differentiates."""
+        return None
+
     @staticmethod
     def exact(t: float) -> np.ndarray:
         """Solution from x0 = (1, 0)."""
@@ -51,6 +57,10 @@ class CosScalar:
     def dynamics(self, t: float, x: np.ndarray, u: np.ndarray) -> np.ndarray:
         """cos(t) x."""
         return np.cos(t) * x
+
+    def stiff_jacobian(self) -> None:
+        """No analytic stiff part: scipy differentiates."""
+        return None
 
     @staticmethod
     def exact(t: float) -> np.ndarray:
@@ -75,6 +85,10 @@ class ScalarFeedback:
         """a x + b u."""
         return np.array([self.a * x[0] + self.b * u[0]])
 
+    def stiff_jacobian(self) -> None:
+        """No analytic stiff part: scipy differentiates."""
+        return None
+
     def zoh_factor(self, dt: float) -> float:
         """Exact sampled-data map x_{k+1} = phi x_k with u held over [t_k, t_k + dt)."""
         e = np.exp(self.a * dt)
@@ -95,6 +109,10 @@ class Growth:
         """x."""
         return np.array(x, dtype=float)
 
+    def stiff_jacobian(self) -> None:
+        """No analytic stiff part: scipy differentiates."""
+        return None
+
 
 class NaNAfter:
     """x' = -x until t_bad, then the dynamics return NaN."""
@@ -112,6 +130,10 @@ class NaNAfter:
     def dynamics(self, t: float, x: np.ndarray, u: np.ndarray) -> np.ndarray:
         """-x, or NaN once t > t_bad."""
         return np.array([np.nan]) if t > self.t_bad else -np.asarray(x, dtype=float)
+
+    def stiff_jacobian(self) -> None:
+        """No analytic stiff part: scipy differentiates."""
+        return None
 
 
 class Counting:
@@ -133,6 +155,10 @@ class Counting:
         """-x + u."""
         self.n_dynamics += 1
         return np.array([-x[0] + u[0]])
+
+    def stiff_jacobian(self) -> None:
+        """No analytic stiff part: scipy differentiates."""
+        return None
 
 
 ALL_KINDS: list[Callable[..., object]] = [Euler, RK4, AdaptiveRK]
@@ -523,6 +549,10 @@ class StiffLinear:
         """x' = A x."""
         return self.A @ x
 
+    def stiff_jacobian(self) -> None:
+        """No analytic stiff part: scipy differentiates."""
+        return None
+
 
 @pytest.mark.parametrize("hold", [False, True])
 @pytest.mark.parametrize("method", ["LSODA", "Radau", "BDF"])
@@ -552,6 +582,10 @@ class StiffSampled:
         """x' = -a x + u."""
         return -self.a * x + u
 
+    def stiff_jacobian(self) -> None:
+        """No analytic stiff part: scipy differentiates."""
+        return None
+
 
 def test_radau_with_hold_matches_the_exact_sampled_solution() -> None:
     dt = 0.01
@@ -563,9 +597,9 @@ def test_radau_with_hold_matches_the_exact_sampled_solution() -> None:
 
 
 class SpringMass:
-    """M q'' + C_s q' + K_s q = 0 with constant M: a model exposing ``spring_matrices``."""
+    """M q'' + C_s q' + K_s q = u with constant M: a linear model exposing ``spring_matrices``."""
 
-    n = 2
+    n, m = 2, 1
     M = np.array([[2.0, 0.3], [0.3, 1.0]])
     K_s = np.array([[1e6, -1e6], [-1e6, 1e6]])
     C_s = np.array([[10.0, -10.0], [-10.0, 10.0]])
@@ -573,35 +607,34 @@ class SpringMass:
     def mass_matrix(self, q: np.ndarray) -> np.ndarray:
         return self.M
 
+    def accelerations(self, q: np.ndarray, qd: np.ndarray, u: np.ndarray) -> np.ndarray:
+        return np.linalg.solve(self.M, np.array([u[0], 0.0]) - self.K_s @ q - self.C_s @ qd)
+
     def spring_matrices(self) -> tuple[np.ndarray, np.ndarray]:
         return self.K_s, self.C_s
 
 
-class SpringLoop:
-    """The closed loop of ``SpringMass`` with no input (x = [q, q'])."""
+class NoInput(ContinuousLaw):
+    """A law with no state that applies no input."""
 
-    n_x, n_u = 4, 0
-    model = SpringMass()
+    n_z = 0
 
-    def control(self, t: float, x: np.ndarray) -> np.ndarray:
+    def initial_state(self, t0: float, q0: np.ndarray, qd0: np.ndarray) -> np.ndarray:
         return np.zeros(0)
 
-    def dynamics(self, t: float, x: np.ndarray, u: np.ndarray) -> np.ndarray:
-        m = self.model
-        q, qd = x[:2], x[2:]
-        return np.concatenate([qd, np.linalg.solve(m.M, -m.K_s @ q - m.C_s @ qd)])
+    def evaluate(self, t: float, q: np.ndarray, qd: np.ndarray, z: np.ndarray) -> ControlOutput:
+        return ControlOutput(np.zeros(1), np.zeros(0))
 
 
 def test_spring_jacobian_is_exact_for_a_linear_spring_mass() -> None:
-    """For a linear plant the spring part is the whole Jacobian: equal to central differences."""
-    from repro.integrators.adaptive import spring_jacobian
-
-    loop = SpringLoop()
-    jac = spring_jacobian(loop)
-    assert jac is not None and spring_jacobian(StiffLinear()) is None
+    """For a linear plant the spring part is the whole Jacobian: ClosedLoop.stiff_jacobian equals
+    central differences of its dynamics; a loop without spring matrices has none."""
+    loop = ClosedLoop(SpringMass(), NoInput())
+    jac = loop.stiff_jacobian()
+    assert jac is not None and StiffLinear().stiff_jacobian() is None
     x = np.array([0.1, -0.2, 0.3, 0.4])
     h = 1e-6
-    fd = np.column_stack([(loop.dynamics(0.0, x + h * e, np.zeros(0)) - loop.dynamics(0.0, x - h * e, np.zeros(0)))
+    fd = np.column_stack([(loop.dynamics(0.0, x + h * e, np.zeros(1)) - loop.dynamics(0.0, x - h * e, np.zeros(1)))
                           / (2 * h) for e in np.eye(4)])
     assert_allclose(jac(0.0, x), fd, rtol=1e-6, atol=1e-3)
 

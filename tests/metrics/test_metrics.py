@@ -26,7 +26,7 @@ from repro.metrics.common import (
     scalar,
     window,
 )
-from repro.metrics.veldpaus1996 import (
+from repro.papers.veldpaus1996.metrics import (
     error_ratio_negative_positive_x,
     floquet_max_distance_from_one,
     floquet_max_modulus_deviation,

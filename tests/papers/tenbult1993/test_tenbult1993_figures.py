@@ -7,7 +7,7 @@ from hydra import compose, initialize_config_dir
 
 from repro.config.schema import CONF_DIR, register
 from repro.experiments import simulate
-from repro.papers.tenbult1993 import compare_estimates, sweep_k, sweep_values
+from repro.papers.tenbult1993.figures import compare_estimates, sweep_k, sweep_values
 from repro.results import Result
 
 
@@ -51,17 +51,17 @@ def test_numerical_differentiation_needs_a_sampled_controller():
         simulate(cfg, "fig15")
 
 
-def _result(name, k_like):
+def _result(name, k_like, k=10.0):
     t = np.linspace(0.0, 50.0, 501)
     e = 1e-3 * k_like * np.sin(t)
     data = pd.DataFrame({"t": t, "e_s": e, "e_e": -e, "p1_hat": 3.0 + 0 * t, "p2_hat": 3.0 + 0 * t,
                          "p3_hat": 15.0 + 0 * t, "p4_hat": 5.0 + 0 * t, "p34_hat": 20.0 + 0 * t})
-    return Result(name, data, {}, "ok", "", 0.0, 50.0)
+    return Result(name, data, {"grid": {"model.k": k}}, "ok", "", 0.0, 50.0)
 
 
 def test_sweep_figure_reads_every_experiment(tmp_path):
-    results = {"a": _result("a", 1.0), "b": _result("b", 2.0)}
-    spec = {"experiments": ["a", "b"], "k": [10.0, 1e4], "t_min": 40.0, "title": "sweep"}
+    results = {"b": _result("b", 2.0, 1e4), "a": _result("a", 1.0, 10.0)}
+    spec = {"experiments": ["b", "a"], "t_min": 40.0, "title": "sweep"}
     rows = sweep_values(spec, results)
     assert [r["k"] for r in rows] == [10.0, 1e4]
     assert rows[1]["e_abs_max"] == pytest.approx(2 * rows[0]["e_abs_max"])
@@ -78,8 +78,9 @@ def test_sweep_figure_reads_every_experiment(tmp_path):
 def test_sweep_figure_reads_a_short_run_over_its_last_fifth(tmp_path):
     """A horizon shorter than t_min (sim.duration on the command line) still gives a figure, and says so."""
     short = _result("a", 1.0)
-    short = Result("a", short.data[short.data["t"] <= 10.0].reset_index(drop=True), {}, "ok", "", 0.0, 10.0)
-    spec = {"experiments": ["a"], "k": [10.0], "t_min": 40.0}
+    short = Result("a", short.data[short.data["t"] <= 10.0].reset_index(drop=True), short.scalars, "ok", "",
+                   0.0, 10.0)
+    spec = {"experiments": ["a"], "t_min": 40.0}
     assert sweep_values(spec, {"a": short})[0]["t_from"] == pytest.approx(8.0)
     notes = sweep_k(spec, {"a": short}, tmp_path / "s.png")
     assert "last fifth" in notes[1] and (tmp_path / "s.png").stat().st_size > 0

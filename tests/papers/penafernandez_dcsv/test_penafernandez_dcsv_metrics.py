@@ -6,7 +6,7 @@ import pandas as pd
 import pytest
 
 from repro.metrics import MissingResult
-from repro.metrics.penafernandez_dcsv import scalar_ratio, scalar_scaled
+from repro.papers.penafernandez_dcsv.metrics import scalar_ratio, scalar_scaled
 from repro.results import Result
 
 

@@ -14,7 +14,7 @@ from repro.cli import CONF_DIR
 from repro.config.schema import register
 from repro.experiments import build
 from repro.integrators import AdaptiveRK
-from repro.papers.raouf2013 import nyquist_diagram, stability
+from repro.papers.raouf2013.kinds import nyquist_diagram, stability
 
 
 @pytest.fixture()
@@ -64,22 +64,22 @@ def test_closed_loop_tracks_below_and_diverges_above_the_critical_weight(hydra_c
     """alpha2 = 0.9: the paper's laws track (joint errors well inside fig. 11's axes); alpha2 = 0.95 >
     alpha2_c: the run diverges within milliseconds (the fast closed-loop pole crosses to the right)."""
     from repro.experiments import simulate
-    from repro.papers.raouf2013 import simulate_unstable
+    from repro.papers.raouf2013.kinds import simulate_unstable
 
     ok = simulate(paper_cfg("sim.duration=0.6", "integrator.dt=0.02"), "fig8")
     assert ok.status == "ok"
     assert ok.data["e_r1"].abs().max() < 5e-3 and ok.data["e_r2"].abs().max() < 5e-3
     bad = simulate_unstable(paper_cfg("sim.duration=0.2", "controller.alpha2=0.95"), "alpha2_above")
-    assert bad.status == "ok" and bad.scalars["diverged"] == 1.0 and bad.scalars["t_diverged"] < 0.05
+    assert bad.status == "diverged" and bad.scalars["diverged"] == 1.0 and bad.scalars["t_diverged"] < 0.05
 
 
 def test_figure_kinds_draw_from_results(hydra_context: None, tmp_path) -> None:
     """fig6 and fig7 are drawn from the analysis Results alone; their notes carry the critical weights."""
-    from repro.papers.raouf2013 import eigenvalues, fig6
+    from repro.papers.raouf2013.figures import eigenvalues, nyquist_and_eigenvalues
 
     results = {"stability": stability(paper_cfg(), "stability"),
                "nyquist": nyquist_diagram(paper_cfg(), "nyquist")}
-    notes6 = fig6({"experiments": ["nyquist", "stability"], "paper_alpha_c": 0.92}, results, tmp_path / "f6.png")
+    notes6 = nyquist_and_eigenvalues({"experiments": ["nyquist", "stability"], "paper_alpha_c": 0.92}, results, tmp_path / "f6.png")
     notes7 = eigenvalues({"experiments": ["stability"], "link": 1}, results, tmp_path / "f7.png")
     assert (tmp_path / "f6.png").stat().st_size > 0 and (tmp_path / "f7.png").stat().st_size > 0
     assert f"{results['stability'].scalars['alpha2_c']:.6f}" in notes6[0]

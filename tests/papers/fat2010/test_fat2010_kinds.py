@@ -3,7 +3,7 @@
 import pytest
 from omegaconf import OmegaConf
 
-from repro.papers.fat2010 import KNOWN_TARGET, known_robot_config
+from repro.papers.fat2010.kinds import KNOWN_TARGET, known_robot_config
 
 
 def _cfg(controller):

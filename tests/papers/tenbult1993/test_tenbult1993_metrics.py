@@ -5,7 +5,7 @@ import pandas as pd
 import pytest
 
 from repro.metrics import MissingResult
-from repro.metrics.tenbult1993 import final_mean, fraction_within, settling_time, settling_time_ratio
+from repro.papers.tenbult1993.metrics import final_mean, fraction_within, settling_time, settling_time_ratio
 from repro.results import Result
 
 

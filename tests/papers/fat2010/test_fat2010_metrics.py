@@ -4,8 +4,9 @@ import numpy as np
 import pandas as pd
 import pytest
 
-from repro.metrics.fat2010 import (initial_value, max_abs_each, settling_time, signal_max, signal_min,
-                                   signal_range_fraction_inside)
+from repro.metrics.common import (initial_value, max_abs_each, signal_max, signal_min,
+                                  signal_range_fraction_inside)
+from repro.papers.fat2010.metrics import settling_time_norm as settling_time
 from repro.results import Result
 
 

@@ -6,7 +6,7 @@ import pandas as pd
 import pytest
 
 from repro.metrics import MissingResult
-from repro.metrics.raouf2013 import scalar_gap
+from repro.papers.raouf2013.metrics import scalar_gap
 from repro.results import Result
 
 

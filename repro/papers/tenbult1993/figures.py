@@ -18,6 +18,7 @@ import numpy as np  # noqa: E402
 
 from repro.metrics.common import window  # noqa: E402
 from repro.plotting import save_figure  # noqa: E402
+from repro.registry import figure_kind  # noqa: E402
 from repro.results import Result  # noqa: E402
 
 #: the true parameters (3.2) [kg, kg m, kg m^2, kg m^2]
@@ -25,6 +26,7 @@ P_TRUE = (3.0, 3.0, 15.0, 5.0)
 _NAMES = ("p1_hat", "p2_hat", "p3_hat", "p4_hat")
 
 
+@figure_kind("compare_estimates", reads=lambda spec: frozenset({"t", *_NAMES}))
 def compare_estimates(spec: Mapping[str, Any], results: Mapping[str, Result], path: Any) -> list[str]:
     """p^1..p^4 of the experiments of ``spec["experiments"]`` (labelled by ``spec["labels"]``); an
     optional ``ylims`` (one [lo, hi] or null per parameter) clips a panel, and the caption says so."""
@@ -53,13 +55,15 @@ def compare_estimates(spec: Mapping[str, Any], results: Mapping[str, Result], pa
 
 
 def sweep_values(spec: Mapping[str, Any], results: Mapping[str, Result]) -> list[dict[str, float]]:
-    """Per experiment of the sweep: k, the range [min, max] of e_s and e_e and max |e| over
+    """Per run of the sweep (a grid over ``model.k``: each Result carries its k in ``scalars["grid"]``):
+    k, the range [min, max] of e_s and e_e and max |e| over
     [t_min, end], and the mean of p^3 + p^4 there. A run that ends before t_min (a short horizon set on
     the command line) is read over its last fifth instead, and ``t_from`` says so."""
     t_min = float(spec.get("t_min", 40.0))
     rows = []
-    for name, k in zip(spec["experiments"], spec["k"]):
+    for name in spec["experiments"]:
         res = results[name]
+        k = res.scalars["grid"]["model.k"]
         t_end = float(res.data["t"].iloc[-1])
         t_from = t_min if t_end > t_min else 0.8 * t_end
         mask = window(res, t_from)
@@ -67,9 +71,14 @@ def sweep_values(spec: Mapping[str, Any], results: Mapping[str, Result]) -> list
         rows.append({"k": float(k), "t_from": t_from, "e_min": float(e.min()), "e_max": float(e.max()),
                      "e_abs_max": float(np.max(np.hypot(e[:, 0], e[:, 1]))),
                      "p34": float(np.mean(res.data["p34_hat"].to_numpy()[mask]))})
-    return rows
+    return sorted(rows, key=lambda r: r["k"])
 
 
+def _sweep_reads(spec: Mapping[str, Any]) -> frozenset[str]:
+    return frozenset({"t", "e_s", "e_e", "p34_hat"})
+
+
+@figure_kind("sweep_k", reads=_sweep_reads)
 def sweep_k(spec: Mapping[str, Any], results: Mapping[str, Result], path: Any) -> list[str]:
     """The sec. 3.2.1 stiffness study: error range after the transient and p^3 + p^4 against k."""
     rows = sweep_values(spec, results)

@@ -9,7 +9,7 @@ from scipy.linalg import expm
 
 from repro.models.ur5_flexible import UR5Flexible
 from repro.integrators import AdaptiveRK
-from repro.papers.penafernandez_dcsv import polya_example
+from repro.papers.penafernandez_dcsv.kinds import polya_example
 
 RADAU_HOLD = {"method": "Radau", "hold": True}  # as conf/integrator/radau_hold.yaml
 
@@ -26,6 +26,9 @@ class _StiffHeld:
 
     def dynamics(self, t: float, x: np.ndarray, u: np.ndarray) -> np.ndarray:
         return self.A @ x + self.B @ u
+
+    def stiff_jacobian(self) -> None:
+        return None
 
 
 def test_radau_hold_matches_the_exact_sampled_solution() -> None:

@@ -2,7 +2,7 @@
 
 The paper's experiments all compose ``controller=fat`` so that one command line such as
 ``repro paper=fat2010 controller.n_terms=11`` (or a sweep over it) is valid for every experiment. The
-baseline experiments use the kind ``repro.papers.fat2010.simulate_known``: it takes the keys the two
+baseline experiments use the kind ``simulate_known``: it takes the keys the two
 designs share (Lambda, K_d, omega_r, zeta_r, elbow) from ``cfg.controller`` and runs
 ``repro.controllers.known_robot.KnownRobot`` (eqs. 6-13) with them. A config whose controller already is
 ``KnownRobot`` (``repro paper=fat2010 controller=known_robot``) runs unchanged.
@@ -12,8 +12,9 @@ from __future__ import annotations
 
 from omegaconf import DictConfig, OmegaConf
 
-from repro.experiments import simulate
+from repro.experiments import declare_closed_loop, run_closed_loop
 from repro.integrators.base import ProgressFn
+from repro.registry import Declared, experiment_kind
 from repro.results import Result
 
 KNOWN_TARGET = "repro.controllers.known_robot.KnownRobot"
@@ -36,6 +37,11 @@ def known_robot_config(cfg: DictConfig) -> DictConfig:
     return out
 
 
+def _declare_known(cfg: DictConfig) -> Declared:
+    return declare_closed_loop(known_robot_config(cfg))
+
+
+@experiment_kind("simulate_known", declare=_declare_known)
 def simulate_known(cfg: DictConfig, name: str, progress: ProgressFn | None = None) -> Result:
-    """``repro.experiments.simulate`` with the known-robot controller of sec. 2.A (module docstring)."""
-    return simulate(known_robot_config(cfg), name, progress)
+    """The ``simulate`` kind with the known-robot controller of sec. 2.A (module docstring)."""
+    return run_closed_loop(known_robot_config(cfg), name, progress)

@@ -6,7 +6,7 @@ from typing import Mapping, Sequence
 
 import numpy as np
 
-from repro.metrics import MissingResult, metric, need
+from repro.metrics import Experiment, Experiments, Signals, Signal, MissingResult, metric, need
 from repro.metrics.common import norm_of, window
 from repro.results import Result
 
@@ -16,7 +16,7 @@ def _sum_of(res: Result, signals: Sequence[str]) -> np.ndarray:
 
 
 @metric("final_mean")
-def final_mean(results: Mapping[str, Result], experiment: str, signals: Sequence[str],
+def final_mean(results: Mapping[str, Result], experiment: Experiment, signals: Signals,
                t_min: float | None = None) -> float:
     """Mean over [t_min, end] of the sum of ``signals`` (e.g. p3_hat + p4_hat)."""
     res = need(results, experiment)
@@ -24,7 +24,7 @@ def final_mean(results: Mapping[str, Result], experiment: str, signals: Sequence
 
 
 @metric("final_relative_error")
-def final_relative_error(results: Mapping[str, Result], experiment: str, signal: str, true: float,
+def final_relative_error(results: Mapping[str, Result], experiment: Experiment, signal: Signal, true: float,
                          t_min: float | None = None) -> float:
     """|mean over [t_min, end] of ``signal`` - true| / |true|."""
     res = need(results, experiment)
@@ -32,8 +32,8 @@ def final_relative_error(results: Mapping[str, Result], experiment: str, signal:
 
 
 @metric("estimate_variation_ratio")
-def estimate_variation_ratio(results: Mapping[str, Result], numerator: str, denominator: str,
-                             signals: Sequence[str] = ("p1_hat", "p2_hat", "p3_hat", "p4_hat"),
+def estimate_variation_ratio(results: Mapping[str, Result], numerator: Experiment, denominator: Experiment,
+                             signals: Signals = ("p1_hat", "p2_hat", "p3_hat", "p4_hat"),
                              t_min: float | None = None, t_max: float | None = None) -> float:
     """Total variation sum_i int |p^_i'| dt of the estimates of one run over that of another (< 1: the
     numerator's estimates are smoother)."""
@@ -45,9 +45,9 @@ def estimate_variation_ratio(results: Mapping[str, Result], numerator: str, deno
 
 
 @metric("estimate_error_ratio")
-def estimate_error_ratio(results: Mapping[str, Result], numerator: str, denominator: str,
+def estimate_error_ratio(results: Mapping[str, Result], numerator: Experiment, denominator: Experiment,
                          true: Sequence[float], at: float,
-                         signals: Sequence[str] = ("p1_hat", "p2_hat", "p3_hat", "p4_hat")) -> float:
+                         signals: Signals = ("p1_hat", "p2_hat", "p3_hat", "p4_hat")) -> float:
     """||p^(at) - p|| of one run over that of another (< 1: the numerator has converged further)."""
     def err(name: str) -> float:
         res = need(results, name)
@@ -57,8 +57,8 @@ def estimate_error_ratio(results: Mapping[str, Result], numerator: str, denomina
 
 
 @metric("settling_time")
-def settling_time(results: Mapping[str, Result], experiment: str, fraction: float = 0.05,
-                  signals: Sequence[str] = ("p1_hat", "p2_hat", "p3_hat", "p4_hat"),
+def settling_time(results: Mapping[str, Result], experiment: Experiment, fraction: float = 0.05,
+                  signals: Signals = ("p1_hat", "p2_hat", "p3_hat", "p4_hat"),
                   true: Sequence[float] | None = None) -> float:
     """Time [s] after which the estimate vector stays within ``fraction`` of its reference: the last t
     with ||p^(t) - r|| > fraction ||r||, r the final value p^(T) or, given ``true``, the true p (the end
@@ -73,7 +73,7 @@ def settling_time(results: Mapping[str, Result], experiment: str, fraction: floa
 
 
 @metric("settling_time_ratio")
-def settling_time_ratio(results: Mapping[str, Result], numerator: str, denominator: str,
+def settling_time_ratio(results: Mapping[str, Result], numerator: Experiment, denominator: Experiment,
                         fraction: float = 0.05, true: Sequence[float] | None = None) -> float:
     """settling_time of one run over that of another (< 1: the numerator converges faster)."""
     return (settling_time(results, numerator, fraction, true=true)
@@ -81,7 +81,7 @@ def settling_time_ratio(results: Mapping[str, Result], numerator: str, denominat
 
 
 @metric("fraction_within")
-def fraction_within(results: Mapping[str, Result], experiments: Sequence[str], signals: Sequence[str],
+def fraction_within(results: Mapping[str, Result], experiments: Experiments, signals: Signals,
                     bound: float) -> float:
     """Fraction of ``experiments`` (e.g. realisations of the measurement noise) that ran to their end
     with max_t ||signals|| <= ``bound``; a run that diverged counts as outside. MissingResult when a run

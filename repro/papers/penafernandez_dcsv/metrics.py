@@ -4,12 +4,12 @@ from __future__ import annotations
 
 from typing import Mapping
 
-from repro.metrics import metric, need
+from repro.metrics import Experiment, Scalar, metric, need
 from repro.results import Result
 
 
 @metric("scalar_ratio")
-def scalar_ratio(results: Mapping[str, Result], numerator: str, denominator: str, name: str) -> float:
+def scalar_ratio(results: Mapping[str, Result], numerator: Experiment, denominator: Experiment, name: Scalar) -> float:
     """``scalars[name]`` of one experiment over that of another."""
     num = float(need(results, numerator).scalars[name])
     den = float(need(results, denominator).scalars[name])
@@ -19,6 +19,6 @@ def scalar_ratio(results: Mapping[str, Result], numerator: str, denominator: str
 
 
 @metric("scalar_scaled")
-def scalar_scaled(results: Mapping[str, Result], experiment: str, name: str, scale: float = 1.0) -> float:
+def scalar_scaled(results: Mapping[str, Result], experiment: Experiment, name: Scalar, scale: float = 1.0) -> float:
     """``scale * scalars[name]`` of one experiment."""
     return scale * float(need(results, experiment).scalars[name])

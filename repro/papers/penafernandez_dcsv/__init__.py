@@ -1,0 +1,1 @@
+"""penafernandez_dcsv: its own experiment kinds, figure kinds and metrics (registered by short name, repro.registry)."""

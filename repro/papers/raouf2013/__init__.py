@@ -1,0 +1,1 @@
+"""raouf2013: its own experiment kinds, figure kinds and metrics (registered by short name, repro.registry)."""

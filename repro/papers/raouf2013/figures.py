@@ -1,0 +1,127 @@
+"""raouf2013's figure kinds: ``triangle`` (fig. 5), ``nyquist_eigenvalues`` (fig. 6: Nyquist + eigenvalues of link 2),
+``eigenvalues`` (one link, fig. 7), ``closed_loop_figure`` (the closed-loop check)."""
+
+from __future__ import annotations
+
+from pathlib import Path
+from typing import Any, Mapping
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+import numpy as np  # noqa: E402
+
+from repro.plotting import save_figure  # noqa: E402
+from repro.registry import figure_kind  # noqa: E402
+from repro.results import Result  # noqa: E402
+
+
+def _eigen_axes(ax: Any, res: Result, link: int, paper_alpha_c: float | None) -> list[str]:
+    d, s = res.data, res.scalars
+    a = d["alpha"].to_numpy()
+    for j in (1, 2):
+        ax.plot(a, d[f"link{link}_eig{j}_re"], lw=1.2, label=f"Re eigenvalue {j}")
+    ax.plot(a, np.abs(d[f"link{link}_eig1_im"]), ":", color="0.4", lw=1.0, label="|Im| (both)")
+    a_c = float(s[f"alpha{link}_c"])
+    ax.axvline(a_c, color="C3", lw=0.9, label=f"critical alpha{link} = {a_c:.4f} (ours)")
+    if paper_alpha_c is not None:
+        ax.axvline(paper_alpha_c, color="C2", ls="--", lw=0.9, label=f"paper: {paper_alpha_c:g}")
+    ax.axvline(float(s[f"alpha{link}_used"]), color="0.5", ls="-.", lw=0.9,
+               label=f"alpha{link} used = {float(s[f'alpha{link}_used']):g}")
+    ax.axvspan(1.0, a[-1], color="0.92", zorder=0)
+    ax.set_yscale("symlog", linthresh=10.0)
+    ax.set_xlabel(f"alpha{link} [-]  (grey: outside the paper's range 0 <= alpha < 1)")
+    ax.set_ylabel("Eigenvalue [1/s]")
+    ax.grid(True, alpha=0.3)
+    ax.legend(fontsize=7, loc="lower left")
+    return [f"link {link}: critical alpha from the eigenvalues {a_c:.6f}, closed form "
+            f"M_ff/(beta M_fr) = {float(s[f'alpha{link}_c_formula']):.6f}; along the desired motion the closed "
+            f"form spans [{float(s[f'alpha{link}_c_min_along']):.4f}, {float(s[f'alpha{link}_c_max_along']):.4f}]"]
+
+
+@figure_kind("eigenvalues")
+def eigenvalues(spec: Mapping[str, Any], results: Mapping[str, Result], path: Path) -> list[str]:
+    """Eigenvalues of the linear internal dynamics of one link against its weight (fig. 7 / 6b)."""
+    res = results[spec["experiments"][0]]
+    link = int(spec.get("link", 1))
+    fig, ax = plt.subplots(figsize=(6.4, 4.4))
+    notes = _eigen_axes(ax, res, link, spec.get("paper_alpha_c"))
+    save_figure(fig, spec, path)
+    return notes
+
+
+@figure_kind("nyquist_eigenvalues")
+def nyquist_and_eigenvalues(spec: Mapping[str, Any], results: Mapping[str, Result], path: Path) -> list[str]:
+    """(a) Nyquist diagram of the link-2 linear part, (b) its eigenvalues against alpha2."""
+    nyq, stab = results[spec["experiments"][0]], results[spec["experiments"][1]]
+    fig, (ax1, ax2) = plt.subplots(1, 2, figsize=(11.0, 4.4))
+    d = nyq.data
+    ax1.plot(d["G_re"], d["G_im"], lw=1.2, label="G(j omega), omega >= 0")
+    ax1.plot(d["G_re"], -d["G_im"], "--", lw=0.8, color="0.5", label="omega < 0")
+    ax1.plot([nyq.scalars["static_gain"]], [0.0], "o", ms=4, color="C3", label="omega = 0")
+    ax1.axvline(0.0, color="k", lw=0.6)
+    ax1.set_xlabel("Real axis")
+    ax1.set_ylabel("Imaginary axis")
+    ax1.set_title(f"(a) Nyquist, alpha2 = {nyq.scalars['alpha2']:g}", fontsize=9)
+    ax1.grid(True, alpha=0.3)
+    ax1.legend(fontsize=7)
+    ax2.set_title("(b) eigenvalues of A_f0 against alpha2", fontsize=9)
+    notes = _eigen_axes(ax2, stab, 2, spec.get("paper_alpha_c"))
+    save_figure(fig, spec, path)
+    s = nyq.scalars
+    notes.append(f"Nyquist: static gain {s['static_gain']:.4g}, Re G in [{s['min_re']:.3g}, {s['max_re']:.3g}] "
+                 f"(the paper's axes: Re in [-2e-3, 8e-3], Im in [-1.5e-3, 1.5e-3])")
+    return notes
+
+
+@figure_kind("triangle")
+def triangle(spec: Mapping[str, Any], results: Mapping[str, Result], path: Path) -> list[str]:
+    """Fig. 5: (a) the desired path Y_d against X_d with its vertices, (b) x_d(t), y_d(t)."""
+    d = results[spec["experiments"][0]].data
+    fig, (ax1, ax2) = plt.subplots(1, 2, figsize=(10.4, 3.8))
+    ax1.plot(d["x_d"], d["y_d"], lw=1.4, label="desired path")
+    ax1.plot(d["x_d"].iloc[:1], d["y_d"].iloc[:1], "o", color="C3", ms=5, label="start (t = 0)")
+    ax1.set_xlim(0.29, 0.41)
+    ax1.set_ylim(0.29, 0.41)
+    ax1.set_aspect("equal")
+    ax1.set_xlabel("X_d [m]")
+    ax1.set_ylabel("Y_d [m]")
+    ax1.grid(True, alpha=0.3)
+    ax1.legend(fontsize=7)
+    ax2.plot(d["t"], d["x_d"], label="x_d(t)")
+    ax2.plot(d["t"], d["y_d"], label="y_d(t)")
+    ax2.set_ylim(0.3, 0.4)
+    ax2.set_xlabel("Time [s]")
+    ax2.set_ylabel("X(t), Y(t) [m]")
+    ax2.grid(True, alpha=0.3)
+    ax2.legend(fontsize=7)
+    save_figure(fig, spec, path)
+    return ["axes as printed (0.3-0.4 m), widened by 0.01 m in (a) so that the edges on x = 0.3 and y = 0.3 "
+            "are not hidden by the frame"]
+
+
+@figure_kind("closed_loop_figure")
+def closed_loop_figure(spec: Mapping[str, Any], results: Mapping[str, Result], path: Path) -> list[str]:
+    """Largest real part of the closed-loop eigenvalues against each weight (hierarchical and exact)."""
+    res = results[spec["experiments"][0]]
+    d, s = res.data, res.scalars
+    fig, axes = plt.subplots(1, 2, figsize=(11.0, 4.2))
+    notes = []
+    for ax, link in zip(axes, (1, 2)):
+        for coupling, style in (("hierarchical", "-"), ("exact", "--")):
+            ax.plot(d["alpha"], d[f"link{link}_{coupling}_max_re"], style, marker=".", lw=1.1,
+                    label=f"{coupling} law")
+        a_c = float(s[f"alpha{link}_c_closed_loop"])
+        ax.axvline(a_c, color="C3", lw=0.9, label=f"hierarchical loop unstable from {a_c:.4f}")
+        ax.axhline(0.0, color="k", lw=0.6)
+        ax.set_yscale("symlog", linthresh=1.0)
+        other = s["alpha_used"][2 - link]
+        ax.set_xlabel(f"alpha{link} [-] (alpha{3 - link} = {other:g})")
+        ax.set_ylabel("max Re of the 8 closed-loop eigenvalues [1/s]")
+        ax.grid(True, alpha=0.3)
+        ax.legend(fontsize=7, loc="upper left")
+        notes.append(f"link {link}: the hierarchical closed loop turns unstable at alpha{link} = {a_c:.5f}")
+    save_figure(fig, spec, path)
+    return notes
+

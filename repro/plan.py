@@ -1,0 +1,455 @@
+"""The plan stage: a composed paper config and the command line in, every run to do out, all checked.
+
+Before any simulation the plan
+
+- expands the paper's experiments (bases, grids) and selects the ones asked for;
+- composes each run (the experiment's overrides, then the command line's, then a control's or an
+  alternative's) and builds every part of it through its kind's ``declare``, so a bad value fails here
+  with the key named, and learns the columns and scalars its Result will carry;
+- bounds the work (samples = sim.duration / integrator.dt, at most ``max_samples``);
+- checks every claim (its experiments exist, its metric and arguments, the signals and scalars it reads
+  are declared), every figure (its kind is registered, its experiments and signals exist) and every
+  negative control (it must change an input of the claim's experiments) and assumption.
+
+Each input error raises :class:`repro.errors.UserError` with a one-line message naming the key.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any, Iterable, Mapping
+
+from hydra import compose
+from hydra.errors import HydraException, InstantiationException
+from omegaconf import DictConfig, OmegaConf
+from omegaconf.errors import OmegaConfBaseException
+
+from repro.cache import CacheKey
+from repro.claims import Claim, load_claims
+from repro.errors import UserError
+from repro.metrics import metric_inputs
+from repro.plotting import panel_runs
+from repro.registry import Declared, get_experiment_kind, get_figure_kind
+
+ROOT = Path(__file__).resolve().parents[1]
+#: command-line keys that select what to run or where to write, not what an experiment is
+RUN_KEYS = ("experiment", "results_dir", "cache", "cache_dir", "sensitivity", "jobs", "max_samples")
+EXPECTS = ("ok", "diverged")
+
+
+def override_key(override: str) -> str:
+    """The key of a Hydra override string (``+a.b=1`` -> ``a.b``)."""
+    return override.split("=", 1)[0].lstrip("+~")
+
+
+def merge_overrides(first: Iterable[str], then: Iterable[str]) -> list[str]:
+    """Overrides with the later ones replacing earlier ones of the same key, order kept."""
+    merged: dict[str, str] = {}
+    for o in list(first) + list(then):
+        merged.pop(override_key(o), None)
+        merged[override_key(o)] = o
+    return list(merged.values())
+
+
+def user_overrides(task_overrides: Iterable[str]) -> list[str]:
+    """The command-line overrides that shape experiments (not hydra.*, paper or the run keys)."""
+    return [o for o in task_overrides
+            if not override_key(o).startswith("hydra") and override_key(o) not in (*RUN_KEYS, "paper")]
+
+
+# --- experiments: bases and grids -----------------------------------------------------------------
+@dataclass(frozen=True)
+class Experiment:
+    """An experiment after bases and grids are expanded."""
+
+    id: str
+    kind: str
+    overrides: tuple[str, ...]
+    description: str
+    expect: str = "ok"
+    group: str | None = None  # the grid it belongs to
+    grid: tuple[tuple[str, Any], ...] = ()  # its grid values (key, value)
+
+
+def _fmt(value: Any) -> str:
+    return f"{value:g}" if isinstance(value, float) else str(value)
+
+
+def _override(key: str, value: Any) -> str:
+    if isinstance(value, (list, tuple)):
+        return f"{key}=[{','.join(_fmt(v) for v in value)}]"
+    return f"{key}={_fmt(value) if isinstance(value, float) else value}"
+
+
+def expand_experiments(paper: DictConfig) -> tuple[dict[str, Experiment], dict[str, list[str]]]:
+    """The paper's runnable experiments (bases resolved, grids expanded) and its grids (name -> ids)."""
+    specs = {str(k): v for k, v in paper.experiments.items()}
+    resolved: dict[str, tuple[str | None, list[str], str | None, dict[str, list[Any]]]] = {}
+
+    def resolve(name: str, chain: tuple[str, ...] = ()) -> tuple[str | None, list[str], str | None]:
+        if name in chain:
+            raise UserError(f"paper.experiments.{name}.base: a cycle ({' -> '.join(chain + (name,))})")
+        if name not in specs:
+            raise UserError(f"paper.experiments.{chain[-1]}.base: unknown experiment {name!r}; "
+                            f"the paper has: {', '.join(specs)}")
+        spec = specs[name]
+        kind, overrides, expect = None, [], None
+        if spec.base is not None:
+            kind, overrides, expect = resolve(str(spec.base), chain + (name,))
+        overrides = merge_overrides(overrides, [str(o) for o in spec.overrides])
+        return (spec.kind or kind), overrides, (spec.expect or expect)
+
+    experiments: dict[str, Experiment] = {}
+    grids: dict[str, list[str]] = {}
+    for name, spec in specs.items():
+        if spec.abstract:
+            continue
+        kind, overrides, expect = resolve(name)
+        expect = expect or "ok"
+        if expect not in EXPECTS:
+            raise UserError(f"paper.experiments.{name}.expect must be one of {EXPECTS}, got {expect!r}")
+        grid = {str(k): list(v) for k, v in (spec.grid or {}).items()}
+        if not grid:
+            experiments[name] = Experiment(name, kind or "simulate", tuple(overrides), str(spec.description),
+                                           expect)
+            continue
+        combos: list[list[tuple[str, Any]]] = [[]]
+        for key, values in grid.items():
+            if not values:
+                raise UserError(f"paper.experiments.{name}.grid.{key}: an empty list of values")
+            combos = [c + [(key, v)] for c in combos for v in values]
+        members = []
+        for combo in combos:
+            if spec.id:
+                member = str(spec.id)
+                for key, value in combo:
+                    member = member.replace("{" + key + "}", _fmt(value))
+            else:
+                member = "_".join([name] + [_fmt(v) for _, v in combo])
+            if member in experiments or member in specs:
+                raise UserError(f"paper.experiments.{name}.grid: the run id {member!r} is taken")
+            description = str(spec.description)
+            for key, value in combo:
+                description = description.replace("{" + key + "}", _fmt(value))
+            merged = merge_overrides(overrides, [_override(k, v) for k, v in combo])
+            experiments[member] = Experiment(member, kind or "simulate", tuple(merged), description, expect,
+                                             name, tuple(combo))
+            members.append(member)
+        grids[name] = members
+    return experiments, grids
+
+
+def expand_ids(names: Iterable[str], experiments: Mapping[str, Experiment], grids: Mapping[str, list[str]],
+               where: str) -> list[str]:
+    """Experiment ids with grid names replaced by their members; UserError for an unknown one."""
+    out: list[str] = []
+    for name in names:
+        if name in grids:
+            out.extend(m for m in grids[name] if m not in out)
+        elif name in experiments:
+            if name not in out:
+                out.append(name)
+        else:
+            raise UserError(f"{where}: unknown experiment {name!r}; the paper has: "
+                            f"{', '.join([*experiments, *grids])}")
+    return out
+
+
+# --- runs ----------------------------------------------------------------------------------------------
+@dataclass(frozen=True)
+class Run:
+    """One composed run: an experiment, or an experiment under a control or an alternative reading."""
+
+    id: str  # "fig3", "fig3@control:rigid", "fig3@alt:k_units/si"
+    experiment: str
+    kind: str
+    cfg: DictConfig
+    expect: str = "ok"
+    grid: tuple[tuple[str, Any], ...] = ()
+    role: str = "experiment"  # "experiment", "control" or "alternative"
+    overrides: tuple[str, ...] = ()  # the experiment's own (bases and grid expanded)
+
+    def resolved(self) -> dict[str, Any]:
+        """The run's resolved config without the paper's declarations and the run keys."""
+        data = OmegaConf.to_container(self.cfg, resolve=True)
+        assert isinstance(data, dict)
+        data.pop("paper", None)
+        data["overrides"] = list(self.overrides)
+        for key in RUN_KEYS:
+            data.pop(key, None)
+        return data
+
+    def cache_key(self) -> CacheKey:
+        """The content address of the run's Result."""
+        return CacheKey.of(self.experiment, self.resolved())
+
+
+def _cause(exc: BaseException) -> str:
+    while isinstance(exc, InstantiationException) and exc.__cause__ is not None:
+        exc = exc.__cause__
+    text = str(exc).strip().splitlines()
+    first = text[0] if text else type(exc).__name__
+    return first if isinstance(exc, (ValueError, UserError)) else f"{type(exc).__name__}: {first}"
+
+
+class _Composer:
+    """Composes and declares runs once per distinct override list (memoised)."""
+
+    def __init__(self, key: str, experiments: Mapping[str, Experiment], extra: list[str],
+                 max_samples: int) -> None:
+        self.key = key
+        self.experiments = experiments
+        self.extra = extra
+        self.max_samples = max_samples
+        self._cfg: dict[tuple[str, tuple[str, ...]], DictConfig] = {}
+        self._declared: dict[str, Declared] = {}
+
+    def compose(self, name: str, more: tuple[str, ...] = (), where: str = "") -> DictConfig:
+        key = (name, more)
+        if key not in self._cfg:
+            exp = self.experiments[name]
+            merged = merge_overrides([f"paper={self.key}", *exp.overrides], [*self.extra, *more])
+            try:
+                self._cfg[key] = compose(config_name="config", overrides=merged)
+            except (HydraException, OmegaConfBaseException) as exc:
+                raise UserError(f"{where or 'experiment ' + repr(name)}: {_cause(exc)}") from None
+        return self._cfg[key]
+
+    def declare(self, run: Run, where: str) -> Declared:
+        digest = run.cache_key().config
+        if digest not in self._declared:
+            try:
+                kind = get_experiment_kind(run.kind)
+            except KeyError as exc:
+                raise UserError(f"paper.experiments.{run.experiment}.kind: {exc.args[0]}") from None
+            self._check_work(run.cfg, where)
+            try:
+                self._declared[digest] = kind.declare(run.cfg)
+            except UserError:
+                raise
+            except Exception as exc:  # noqa: BLE001 - any failure to build a part is bad input
+                raise UserError(f"{where}: {_cause(exc)}") from None
+        return self._declared[digest]
+
+    def _check_work(self, cfg: DictConfig, where: str) -> None:
+        duration = float(cfg.sim.duration)
+        if not (math.isfinite(duration) and duration > 0):
+            raise UserError(f"{where}: sim.duration must be finite and > 0, got {cfg.sim.duration}")
+        integrator = cfg.get("integrator")
+        if integrator is None or integrator.get("dt") is None:
+            return
+        dt = float(integrator.dt)
+        if not (math.isfinite(dt) and dt > 0):
+            raise UserError(f"{where}: integrator.dt must be finite and > 0, got {integrator.dt}")
+        samples = duration / dt
+        if samples > self.max_samples:
+            raise UserError(f"{where}: sim.duration / integrator.dt = {samples:.3g} samples, more than "
+                            f"max_samples={self.max_samples} (raise max_samples= to run it anyway)")
+
+
+# --- assumptions ----------------------------------------------------------------------------------------
+@dataclass(frozen=True)
+class Assumption:
+    """An unprinted or ambiguous input (DESIGN.md, "Assumptions")."""
+
+    id: str
+    text: str
+    reading: str
+    why: str
+    alternatives: tuple[tuple[str, tuple[str, ...]], ...]
+
+
+def load_assumptions(paper: DictConfig) -> list[Assumption]:
+    """The paper's ``paper.assumptions``, checked."""
+    out = []
+    node = paper.get("assumptions")
+    raw = OmegaConf.to_container(node, resolve=True) if node else {}
+    assert isinstance(raw, dict)
+    for aid, spec in raw.items():
+        where = f"paper.assumptions.{aid}"
+        if not isinstance(spec, dict):
+            raise UserError(f"{where}: an assumption is {{text, reading, why, alternatives}}")
+        unknown = set(spec) - {"text", "reading", "why", "alternatives"}
+        if unknown:
+            raise UserError(f"{where}: unknown fields {sorted(unknown)}")
+        alts = spec.get("alternatives") or {}
+        if not isinstance(alts, dict) or not alts:
+            raise UserError(f"{where}.alternatives: at least one alternative reading {{id: [overrides]}}")
+        pairs = []
+        for alt, overrides in alts.items():
+            if not isinstance(overrides, list) or not overrides or not all(isinstance(o, str) for o in overrides):
+                raise UserError(f"{where}.alternatives.{alt}: a non-empty list of override strings")
+            pairs.append((str(alt), tuple(overrides)))
+        out.append(Assumption(str(aid), str(spec.get("text", "")), str(spec.get("reading", "")),
+                              str(spec.get("why", "")), tuple(pairs)))
+    return out
+
+
+# --- the plan ---------------------------------------------------------------------------------------------
+@dataclass(frozen=True)
+class ClaimPlan:
+    """How one claim is judged: its runs, and the runs of each control and each alternative reading."""
+
+    claim: Claim
+    runs: dict[str, str]  # experiment -> run id
+    controls: dict[str, dict[str, str]] = field(default_factory=dict)  # control id -> experiment -> run
+    alternatives: dict[tuple[str, str], dict[str, str]] = field(default_factory=dict)  # (a, alt) -> ...
+
+
+@dataclass(frozen=True)
+class Plan:
+    """Everything a paper run will do, checked before any work."""
+
+    key: str
+    paper: DictConfig  # the composed paper node (title, citation, experiments, figures)
+    experiments: dict[str, Experiment]  # every runnable experiment of the paper
+    grids: dict[str, list[str]]
+    selected: tuple[str, ...]  # the experiments this run runs
+    runs: dict[str, Run]  # every run: the selected experiments, their controls and alternatives
+    declared: dict[str, Declared]  # experiment id -> what its Result carries (selected ones)
+    claims: tuple[Claim, ...]
+    judged: dict[str, ClaimPlan]  # claims whose experiments all run
+    figures: dict[str, dict[str, Any]]  # figure id -> its spec, grids expanded (figures this run draws)
+    figure_reads: dict[str, frozenset[str] | None]  # figure id -> columns it reads (None: any)
+    assumptions: tuple[Assumption, ...]
+    sensitivity: bool
+    partial: bool
+
+    @property
+    def compute(self) -> list[Run]:
+        """The runs to compute (alternative readings only with sensitivity=true)."""
+        return [r for r in self.runs.values() if self.sensitivity or r.role != "alternative"]
+
+    @property
+    def lookup_only(self) -> list[Run]:
+        """The runs taken from the cache when there, never computed (alternatives without sensitivity)."""
+        return [r for r in self.runs.values() if not self.sensitivity and r.role == "alternative"]
+
+
+def _claims_path(key: str) -> Path:
+    return ROOT / "papers" / key / "claims.yaml"
+
+
+def make_plan(cfg: DictConfig, task_overrides: Iterable[str]) -> Plan:
+    """Check everything and list the runs of one paper (module docstring)."""
+    key = str(cfg.paper.key)
+    paper = cfg.paper
+    experiments, grids = expand_experiments(paper)
+    if cfg.experiment is None:
+        selected = list(experiments)
+    else:
+        selected = expand_ids([str(cfg.experiment)], experiments, grids, "experiment")
+    composer = _Composer(key, experiments, user_overrides(task_overrides), int(cfg.max_samples))
+    runs: dict[str, Run] = {}
+    declared: dict[str, Declared] = {}
+    for name in selected:
+        exp = experiments[name]
+        run = Run(name, name, exp.kind, composer.compose(name), exp.expect, exp.grid, "experiment",
+                  exp.overrides)
+        declared[name] = composer.declare(run, f"experiment {name!r}")
+        runs[name] = run
+
+    try:
+        claims = load_claims(_claims_path(key)) if _claims_path(key).exists() else []
+    except (OSError, ValueError) as exc:
+        raise UserError(f"papers/{key}/claims.yaml: {exc}") from None
+    assumptions = load_assumptions(paper)
+    judged: dict[str, ClaimPlan] = {}
+    for claim in claims:
+        where = f"papers/{key}/claims.yaml: claim {claim.id!r}"
+        names = expand_ids(claim.experiments, experiments, grids, f"{where}: experiments")
+        if claim.status == "not-reproducible":
+            continue
+        if not names:
+            raise UserError(f"{where}: experiments: name the experiments the metric reads")
+        try:
+            inputs = metric_inputs(str(claim.metric), claim.args)
+        except ValueError as exc:
+            raise UserError(f"{where}: {exc}") from None
+        read = expand_ids(inputs.experiments, experiments, grids, f"{where}: args")
+        stray = [e for e in read if e not in names]
+        if stray:
+            raise UserError(f"{where}: the metric reads {stray}, which experiments: does not list")
+        if not all(n in runs for n in names):
+            continue  # a partial run: not evaluated in this run
+        for name in read or names:
+            missing = [s for s in inputs.signals if s not in declared[name].columns]
+            if missing:
+                raise UserError(f"{where}: experiment {name!r} has no column {missing}; it declares "
+                                f"{', '.join(sorted(declared[name].columns))}")
+            absent = [s for s in inputs.scalars if s not in declared[name].scalars]
+            if absent:
+                raise UserError(f"{where}: experiment {name!r} has no scalar {absent}; it declares "
+                                f"{', '.join(sorted(declared[name].scalars))}")
+        cplan = ClaimPlan(claim, {n: n for n in names})
+        for control in claim.controls:
+            cwhere = f"{where}: control {control.id!r}"
+            mapping = {}
+            changed = False
+            for name in names:
+                exp = experiments[name]
+                run = Run(f"{name}@control:{control.id}", name, exp.kind,
+                          composer.compose(name, control.overrides, cwhere), exp.expect, exp.grid, "control",
+                          exp.overrides)
+                changed |= run.cache_key().config != runs[name].cache_key().config
+                composer.declare(run, cwhere)
+                runs.setdefault(run.id, run)
+                mapping[name] = run.id
+            if not changed:
+                raise UserError(f"{cwhere}: {list(control.overrides)} changes no input of "
+                                f"{', '.join(names)}; a control must change what the claim reads")
+            cplan.controls[control.id] = mapping
+        for assumption in assumptions:
+            for alt, overrides in assumption.alternatives:
+                awhere = f"paper.assumptions.{assumption.id}.alternatives.{alt}"
+                mapping = {}
+                for name in names:
+                    exp = experiments[name]
+                    run = Run(f"{name}@alt:{assumption.id}/{alt}", name, exp.kind,
+                              composer.compose(name, overrides, awhere), exp.expect, exp.grid, "alternative",
+                              exp.overrides)
+                    if run.cache_key().config == runs[name].cache_key().config:
+                        mapping[name] = name  # the alternative does not touch this experiment
+                        continue
+                    if cfg.sensitivity:
+                        composer.declare(run, awhere)
+                    runs.setdefault(run.id, run)
+                    mapping[name] = run.id
+                cplan.alternatives[(assumption.id, alt)] = mapping
+        judged[claim.id] = cplan
+
+    figures: dict[str, dict[str, Any]] = {}
+    reads: dict[str, frozenset[str] | None] = {}
+    for fid, spec_node in paper.figures.items():
+        fid = str(fid)
+        where = f"paper.figures.{fid}"
+        spec = OmegaConf.to_container(spec_node, resolve=True)
+        assert isinstance(spec, dict)
+        try:
+            kind = get_figure_kind(str(spec.get("kind", "panels")))
+        except KeyError as exc:
+            raise UserError(f"{where}.kind: {exc.args[0]}") from None
+        if "experiments" not in spec or not spec["experiments"]:
+            raise UserError(f"{where}.experiments: name the experiments the figure reads")
+        spec["experiments"] = expand_ids(spec["experiments"], experiments, grids, f"{where}.experiments")
+        for i, panel in enumerate(spec.get("panels") or []):
+            if panel.get("runs"):
+                panel["runs"] = expand_ids(panel["runs"], experiments, grids, f"{where}.panels[{i}].runs")
+        names = panel_runs(spec)
+        try:
+            columns = kind.reads(spec) if kind.reads is not None else None
+        except (KeyError, ValueError, TypeError) as exc:
+            raise UserError(f"{where}: {_cause(exc)}") from None
+        reads[fid] = columns
+        if not any(n in selected for n in names):
+            continue
+        for name in names:
+            if columns is not None and name in declared:
+                missing = sorted(columns - declared[name].columns)
+                if missing:
+                    raise UserError(f"{where}: experiment {name!r} has no column {missing}")
+        figures[fid] = spec
+    return Plan(key, paper, experiments, grids, tuple(selected), runs, declared, tuple(claims), judged,
+                figures, reads, tuple(assumptions), bool(cfg.sensitivity), cfg.experiment is not None)

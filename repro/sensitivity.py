@@ -1,0 +1,78 @@
+"""SENSITIVITY.md and figures/sensitivity.png: every claim under every alternative reading of every
+declared assumption, one assumption at a time (Issue "Verdicts a reviewer can trust", item 4).
+
+Reads the claims' entries only (their ``alternatives``: "assumption/alternative" -> status and value).
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+from typing import Any, Mapping
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+import numpy as np  # noqa: E402
+from matplotlib.colors import ListedColormap  # noqa: E402
+
+from repro.plan import Plan  # noqa: E402
+
+_CODE = {"pass": 2, "fail": 0, "not run": 1}
+
+
+def columns(plan: Plan) -> list[str]:
+    """The "assumption/alternative" columns of the matrix."""
+    return [f"{a.id}/{alt}" for a in plan.assumptions for alt, _ in a.alternatives]
+
+
+def _fmt(value: Any) -> str:
+    return "-" if value is None else (f"{value:.4g}" if isinstance(value, float) else str(value))
+
+
+def write_sensitivity(plan: Plan, claims: Mapping[str, Mapping[str, Any]], folder: Path) -> None:
+    """Write SENSITIVITY.md and figures/sensitivity.png under ``folder``."""
+    cols = columns(plan)
+    rows = [cid for cid in claims if cid in plan.judged and claims[cid].get("evaluated", True)]
+    lines = [f"# Sensitivity: {plan.paper.title}", "",
+             "Each claim under each alternative reading of a declared assumption (one assumption at a time; "
+             "the readings are in REPORT.md, \"Assumptions\", and `conf/paper/" + plan.key + ".yaml`). A cell "
+             "is the status and value under that reading; **bold** marks a status that differs from the "
+             "reading used. A failing claim that no column turns into a pass is a robust disagreement with "
+             "the paper; one that some column rescues depends on that assumption.", ""]
+    if not plan.sensitivity:
+        lines += ["This file was written by a run without `sensitivity=true`: cells whose runs were not in "
+                  "the cache are \"not evaluated\".", ""]
+    lines += ["| claim | used | " + " | ".join(f"`{c}`" for c in cols) + " |",
+              "|---|---|" + "---|" * len(cols)]
+    matrix = np.full((len(rows), len(cols)), 1.0)
+    for i, cid in enumerate(rows):
+        e = claims[cid]
+        cells = []
+        for j, col in enumerate(cols):
+            alt = (e.get("alternatives") or {}).get(col)
+            if alt is None:
+                cells.append("not evaluated")
+                continue
+            text = f"{alt['status']} ({_fmt(alt['value'])})"
+            cells.append(f"**{text}**" if alt["status"] != e["status"] else text)
+            matrix[i, j] = _CODE.get(alt["status"], 1)
+        lines.append(f"| `{cid}` | {e['status']} ({_fmt(e.get('value'))}) | " + " | ".join(cells) + " |")
+    (folder / "SENSITIVITY.md").write_text("\n".join(lines) + "\n")
+    if not rows or not cols:
+        return
+    fig, ax = plt.subplots(figsize=(2.0 + 0.55 * len(cols), 1.2 + 0.26 * len(rows)))
+    ax.imshow(matrix, cmap=ListedColormap(["#d9534f", "#dddddd", "#5cb85c"]), vmin=0, vmax=2, aspect="auto")
+    for i, cid in enumerate(rows):
+        base = claims[cid]["status"]
+        for j, col in enumerate(cols):
+            alt = (claims[cid].get("alternatives") or {}).get(col)
+            if alt is not None and alt["status"] != base:
+                ax.text(j, i, "flip", ha="center", va="center", fontsize=6)
+    ax.set_xticks(range(len(cols)), cols, rotation=60, ha="right", fontsize=7)
+    ax.set_yticks(range(len(rows)), rows, fontsize=7)
+    ax.set_title("claims under alternative readings (green pass, red fail, grey not evaluated)", fontsize=8)
+    fig.tight_layout()
+    (folder / "figures").mkdir(exist_ok=True)
+    fig.savefig(folder / "figures" / "sensitivity.png", dpi=100)
+    plt.close(fig)

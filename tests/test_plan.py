@@ -1,0 +1,125 @@
+"""The plan stage: every bad input is refused before any work, naming the key; bases and grids expand;
+claims and figures are checked against what the experiments declare."""
+
+from __future__ import annotations
+
+from collections.abc import Iterator
+
+import pytest
+from hydra import compose, initialize_config_dir
+from omegaconf import DictConfig, OmegaConf
+
+from repro.cli import CONF_DIR
+from repro.config.schema import PaperConf, register
+from repro.errors import UserError
+from repro.plan import expand_experiments, expand_ids, make_plan
+
+
+@pytest.fixture(autouse=True)
+def hydra_context() -> Iterator[None]:
+    """An initialised Hydra with the project's config folder and schemas."""
+    register()
+    with initialize_config_dir(config_dir=str(CONF_DIR), version_base=None):
+        yield
+
+
+def cfg(*overrides: str) -> DictConfig:
+    """The composed top-level config."""
+    return compose(config_name="config", overrides=list(overrides))
+
+
+def plan_of(*overrides: str):  # noqa: ANN201 - a Plan
+    """make_plan with the overrides both composed and passed as the command line."""
+    return make_plan(cfg(*overrides), list(overrides))
+
+
+@pytest.mark.parametrize("overrides, key", [
+    (("paper=penafernandez_dcsv", "experiment=aux16_case2", "controller.horizon=-1"), "horizon"),
+    (("paper=fat2010", "experiment=known", "controller.Lambda=[-1,-1]"), "Lambda"),
+    (("paper=raouf2013", "experiment=alpha2_above", "controller.alpha1=-5"), "alpha1"),
+    (("paper=raouf2013", "experiment=stability", "controller.alpha1=-5"), "alpha1"),
+    (("paper=veldpaus1996", "experiment=fig3", "sim.duration=inf"), "sim.duration"),
+    (("paper=veldpaus1996", "experiment=fig3", "integrator.dt=1e-12"), "max_samples"),
+    (("paper=veldpaus1996", "experiment=fig3", "sim.initial=sideways"), "sim.initial"),
+    (("paper=veldpaus1996", "experiment=fig3", "sim.initial=given"), "sim.q0"),
+    (("paper=veldpaus1996", "experiment=fig4", "sim.p0=[0,0]"), "sim.p0"),
+    (("paper=veldpaus1996", "experiment=fig3", "model=rt_robot"), "fig3"),
+    (("paper=veldpaus1996", "experiment=fig3", "~model"), "model is required"),
+    (("paper=tenbult1993", "experiment=fig4", "sim.initial=given", "sim.p0=[0,0,0]"), "sim.p0"),
+])
+def test_bad_input_is_refused_at_plan_time(overrides: tuple[str, ...], key: str) -> None:
+    """Each of these reached the simulation before the plan stage; now each is a one-line UserError."""
+    with pytest.raises(UserError, match=key) as info:
+        plan_of(*overrides)
+    assert "\n" not in str(info.value)
+
+
+def test_a_work_bound_can_be_raised() -> None:
+    """max_samples bounds sim.duration / integrator.dt; raising it accepts the same run."""
+    with pytest.raises(UserError, match="max_samples"):
+        plan_of("experiment=fig3", "sim.duration=100", "max_samples=1000")
+    assert plan_of("experiment=fig3", "sim.duration=100", "max_samples=20000").selected == ("fig3",)
+
+
+def test_unknown_signal_of_a_figure_is_refused() -> None:
+    """A figure panel that names a column no experiment declares is refused, naming the figure."""
+    with pytest.raises(UserError, match=r"paper\.figures\.fig3.*no_such_signal"):
+        plan_of("experiment=fig3", "paper.figures.fig3.panels.0.y=[no_such_signal]")
+
+
+def test_unknown_experiment_kind_is_refused() -> None:
+    """A kind is a registered short name, never an import path."""
+    with pytest.raises(UserError, match="registered"):
+        plan_of("experiment=fig3", "paper.experiments.fig3.kind=os.system")
+
+
+def _paper(experiments: dict) -> DictConfig:
+    return OmegaConf.merge(OmegaConf.structured(PaperConf), {"key": "x", "experiments": experiments})
+
+
+def test_bases_and_grids_expand() -> None:
+    """A base's overrides come first (its key replaced by the child's), a grid gives one run per value,
+    ids from the template, and the grid's name stands for its runs."""
+    paper = _paper({
+        "_b": {"abstract": True, "overrides": ["a=1", "b=2"]},
+        "one": {"base": "_b", "overrides": ["b=3"], "expect": "diverged"},
+        "sw": {"base": "one", "grid": {"k": [10.0, 100.0]}, "id": "sw{k}", "expect": "ok"},
+        "pair": {"grid": {"k": [1, 2], "s": ["u", "v"]}},
+    })
+    exps, grids = expand_experiments(paper)
+    assert "_b" not in exps
+    assert exps["one"].overrides == ("a=1", "b=3") and exps["one"].expect == "diverged"
+    assert grids["sw"] == ["sw10", "sw100"]
+    assert exps["sw100"].overrides == ("a=1", "b=3", "k=100") and exps["sw100"].grid == (("k", 100.0),)
+    assert exps["sw10"].expect == "ok"
+    assert grids["pair"] == ["pair_1_u", "pair_1_v", "pair_2_u", "pair_2_v"]
+    assert expand_ids(["one", "sw"], exps, grids, "x") == ["one", "sw10", "sw100"]
+    with pytest.raises(UserError, match="unknown experiment 'nope'"):
+        expand_ids(["nope"], exps, grids, "claim")
+
+
+def test_base_cycles_and_unknown_bases_are_refused() -> None:
+    with pytest.raises(UserError, match="cycle"):
+        expand_experiments(_paper({"a": {"base": "b"}, "b": {"base": "a"}}))
+    with pytest.raises(UserError, match="unknown experiment 'c'"):
+        expand_experiments(_paper({"a": {"base": "c"}}))
+    with pytest.raises(UserError, match="expect"):
+        expand_experiments(_paper({"a": {"expect": "maybe"}}))
+
+
+def test_tenbult_seed_and_k_runs_are_grids() -> None:
+    """The noise realisations and the stiffness sweep are grids (no hand-written copies)."""
+    exps, grids = expand_experiments(cfg("paper=tenbult1993").paper)
+    assert grids["fig16_seed"] == ["fig16_seed2", "fig16_seed3", "fig16_seed4", "fig16_seed5"]
+    assert grids["sweep_k"] == ["sweep_k10", "sweep_k100", "sweep_k1000", "sweep_k10000", "sweep_k100000"]
+    assert "plant.noise_seed=3" in exps["fig16_seed3"].overrides
+    assert exps["fig16"].expect == "diverged" and exps["fig16_seed3"].expect == "ok"
+
+
+def test_partial_plan_judges_only_claims_whose_experiments_all_run() -> None:
+    """experiment=fig3 judges the fig3 claims; a claim over fig5 and fig3 is left to the full run."""
+    plan = plan_of("paper=veldpaus1996", "experiment=fig3")
+    assert plan.selected == ("fig3",)
+    assert all(set(c.runs) == {"fig3"} for c in plan.judged.values())
+    assert "fig3_error_max" in plan.judged and "fig5_rk_does_not_improve" not in plan.judged
+    assert set(plan.figures) == {"fig3"}
