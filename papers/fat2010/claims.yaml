@@ -1,16 +1,34 @@
 # Checkable statements of fat2010 (sec. 3). Each metric is a function in repro.metrics; tolerances are
-# stated, never widened to pass. Causes of failures: NOTES.md ("Deviations").
+# the paper's printed evidence read as stated in each note, never widened to pass. kind: check = true by
+# construction of our inputs, tuned against the claim, or a model/numerics check (not counted as
+# reproduced). Controls: plausible wrong readings under which a reproduction claim must fail. Causes of
+# failures and which assumption they depend on: NOTES.md ("Deviations", "Controls, kinds and assumptions").
+
+# --- fig. 2-3: tracking ---------------------------------------------------------------------------------
 - id: fig2_converges_to_circle
   figure: fig2
   experiments: [adaptive]
-  statement: "the end-point trajectory converges nicely to the desired trajectory"
+  kind: check
+  statement: "the end-point trajectory converges nicely to the desired trajectory (run of record, K_d = diag(5, 5))"
   metric: max_abs
   args: {experiment: adaptive, signals: [e_x, e_y], t_min: 8.0}
   paper: 0.0
   unit: m
   tolerance: {abs: 0.01}
   source: sec. 3, fig. 2
-  note: "steady error over the last 2 s of the 10 s run; 'very small' read as below 1 cm; full reference model (7); needs K_d = diag(5, 5) instead of the printed 0.1 and gamma_g = 500 (NOTES.md, secs. 5-6; the printed gain: claim fig2_printed_kd_converges)"
+  note: "check, not evidence: the run's K_d = 5 (printed 0.1), gamma_g = 500 and D0 were picked from 22 runs against this 1 cm threshold and fig3's 3 s (NOTES.md sec. 6); 'very small' (fig. 2 caption) read as below 1 cm over the last 2 s. The printed gain: fig2_printed_kd_converges"
+- id: fig3_transient_vanishes_quickly
+  figure: fig3
+  experiments: [adaptive]
+  kind: check
+  statement: "the transient response vanishes very quickly (run of record, K_d = diag(5, 5))"
+  metric: settling_time_norm
+  args: {experiment: adaptive, signals: [e_x, e_y], threshold: 0.02}
+  paper: "small"
+  unit: s
+  tolerance: {range: [0.0, 3.0]}
+  source: sec. 3, fig. 3
+  note: "check, not evidence: gains tuned against it together with fig2_converges_to_circle (NOTES.md sec. 6); time after which the end-point error stays below 2 cm, 'quickly' read as within 3 s of the 10 s panel. The printed gain: fig3_printed_kd_transient"
 - id: fig2_printed_kd_converges
   figure: adaptive_printed_kd_xy
   experiments: [adaptive_printed_kd]
@@ -21,63 +39,74 @@
   unit: m
   tolerance: {abs: 0.01}
   source: sec. 3, fig. 2
-  note: "the same 1 cm threshold as fig2_converges_to_circle; full reference model (tau_d', tau_d'' from the estimated dynamics), other gains as delivered. A lightly damped 3 Hz oscillation of the s loop (damping K_d + about 1-2 N m s/rad from the uncompensated h) decays slowly: below 2 cm only from t = 16 s in a 20 s run (NOTES.md, secs. 2a, 5-6)"
-- id: fig3_transient_vanishes_quickly
-  figure: fig3
-  experiments: [adaptive]
-  statement: "the transient response vanishes very quickly"
+  controls:
+    - id: reduced_reference_model
+      overrides: [controller.reference_model=reduced]
+      why: "the first delivery's reading of (7) without the tau_d', tau_d'' terms (tau_dd read as tau_d)"
+    - id: no_adaptation
+      overrides: [controller.gamma_D=1.0e-9, controller.gamma_C=1.0e-9, controller.gamma_g=1.0e-9, controller.gamma_h=1.0e-9]
+      why: "adaptation off: the FAT estimates frozen at their initial weights (D^ = diag(0.5, 0.1), g^ = 0)"
+  note: "'very small' (fig. 2 caption) read as below 1 cm over the last 2 s of the 10 s run, as fig2_converges_to_circle; full reference model, tau_d', tau_d'' from the estimated dynamics, the other gains as tuned for the K_d = 5 run. Fails at 2.0 cm (a lightly damped 3 Hz oscillation, NOTES.md sec. 5); it depends on tau_d_rates: with exact rates and gamma_g = 2000 it passes (NOTES.md, 'Controls, kinds and assumptions')"
+- id: fig3_printed_kd_transient
+  figure: adaptive_printed_kd_xy
+  experiments: [adaptive_printed_kd]
+  statement: "the transient response vanishes very quickly (with the printed K_d = diag(0.1, 0.1))"
   metric: settling_time_norm
-  args: {experiment: adaptive, signals: [e_x, e_y], threshold: 0.02}
+  args: {experiment: adaptive_printed_kd, signals: [e_x, e_y], threshold: 0.02}
   paper: "small"
   unit: s
   tolerance: {range: [0.0, 3.0]}
   source: sec. 3, fig. 3
-  note: "time after which the end-point error stays below 2 cm; 'quickly' read as within 3 s of 10 s"
-- id: fig5_D11_within_axis
+  controls:
+    - id: reduced_reference_model
+      overrides: [controller.reference_model=reduced]
+      why: "the first delivery's reading of (7) without the tau_d', tau_d'' terms"
+    - id: no_adaptation
+      overrides: [controller.gamma_D=1.0e-9, controller.gamma_C=1.0e-9, controller.gamma_g=1.0e-9, controller.gamma_h=1.0e-9]
+      why: "adaptation off: the FAT estimates frozen at their initial weights"
+  note: "new (issue 18): the fig. 3 statement on the printed-gain run; time after which the end-point error stays below 2 cm, 'quickly' read as within 3 s of fig. 3's 0-10 s panel (the same reading as fig3_transient_vanishes_quickly). inf = never below 2 cm for good within 10 s"
+
+# --- fig. 5: D estimates ----------------------------------------------------------------------------------
+- id: fig5_D_within_axes
   figure: fig5
   experiments: [adaptive]
-  statement: "the estimates remain bounded (fig. 5 axis D11 in 0..0.8)"
-  metric: signal_range_fraction_inside
-  args: {experiment: adaptive, signal: D11_hat, low: 0.0, high: 0.8}
+  statement: "the estimates remain bounded: fig. 5's axes D11 0..0.8, D12 -0.1..0.25, D21 -0.05..0.3, D22 0.09..0.12 bound D^"
+  metric: min_fraction_inside_each
+  args: {experiment: adaptive, signals: [D11_hat, D12_hat, D21_hat, D22_hat],
+         ranges: [[0.0, 0.8], [-0.1, 0.25], [-0.05, 0.3], [0.09, 0.12]]}
   paper: 1.0
   unit: "-"
   tolerance: {range: [0.95, 1.0]}
   source: fig. 5
-- id: fig5_D12_within_axis
+  controls:
+    - id: reduced_reference_model
+      overrides: [controller.reference_model=reduced]
+      why: "the first delivery's reading of (7) without the tau_d', tau_d'' terms"
+  note: "one claim for the four panels (they measured one thing: fig5_D11/D12/D21/D22_within_axis before): the smallest over the four elements of the fraction of samples inside the printed axis; 0.95 allows the first-second transient. Per element: D^11, D^12 1.0, D^21 0.999 (dips to -0.053), D^22 0.48 (swings over [0.069, 0.246] in the first seconds). D^22 depends on the unprinted D0 and gamma_D (assumptions initial_weights, adaptation_gains)"
+- id: fig5_D_offdiag_dips_below_zero
   figure: fig5
   experiments: [adaptive]
-  statement: "fig. 5 axis D12 in -0.1..0.25"
-  metric: signal_range_fraction_inside
-  args: {experiment: adaptive, signal: D12_hat, low: -0.1, high: 0.25}
-  paper: 1.0
-  unit: "-"
-  tolerance: {range: [0.95, 1.0]}
+  statement: "D^ adapts: fig. 5's D12 and D21 axes reach below zero (to -0.1 and -0.05) although the true D12 = D21 >= 0.066 on the circle"
+  metric: max_of_minima
+  args: {experiment: adaptive, signals: [D12_hat, D21_hat]}
+  paper: "-0.05..-0.005"
+  unit: kg m^2
+  tolerance: {range: [-0.05, -0.005]}
   source: fig. 5
-- id: fig5_D21_within_axis
-  figure: fig5
-  experiments: [adaptive]
-  statement: "fig. 5 axis D21 in -0.05..0.3"
-  metric: signal_range_fraction_inside
-  args: {experiment: adaptive, signal: D21_hat, low: -0.05, high: 0.3}
-  paper: 1.0
-  unit: "-"
-  tolerance: {range: [0.95, 1.0]}
-  source: fig. 5
-  note: "D^21 dips to -0.053 in the first 0.5 s (the large initial s), then stays in the axis (NOTES.md, sec. 6)"
-- id: fig5_D22_within_axis
-  figure: fig5
-  experiments: [adaptive]
-  statement: "fig. 5 axis D22 in 0.09..0.12"
-  metric: signal_range_fraction_inside
-  args: {experiment: adaptive, signal: D22_hat, low: 0.09, high: 0.12}
-  paper: 1.0
-  unit: "-"
-  tolerance: {range: [0.95, 1.0]}
-  source: fig. 5
-  note: "D^22 starts at 0.1 (our initial weights, not printed) and swings over [0.07, 0.25] in the first seconds; it is not persistently excited (NOTES.md, sec. 6)"
+  controls:
+    - id: no_adaptation
+      overrides: [controller.gamma_D=1.0e-9, controller.gamma_C=1.0e-9, controller.gamma_g=1.0e-9, controller.gamma_h=1.0e-9]
+      why: "adaptation off: D^12 = D^21 = 0 throughout (the reading under which fig5_D_within_axes passed trivially)"
+    - id: reduced_reference_model
+      overrides: [controller.reference_model=reduced]
+      why: "the first delivery's reading of (7) without the tau_d', tau_d'' terms"
+  note: "new (issue 18: 'pair the axis claims with D^ adapts'). Only the estimates can fill the negative parts of these two panels: both minima below zero, the larger of the two minima between the D21 axis' lower end (-0.05) and a tenth of it (-0.005, the order of magnitude). Ours: D^12 reaches only -0.0033, D^21 -0.053"
+
+# --- figs. 6-8 -------------------------------------------------------------------------------------------
 - id: estimates_bounded
   figure: fig6
   experiments: [adaptive]
+  kind: check
   statement: "some estimates do not converge to their actual values but remain bounded"
   metric: max_abs_each
   args: {experiment: adaptive, signals: [D11_hat, D12_hat, D21_hat, D22_hat, C11_hat, C12_hat, C21_hat,
@@ -86,9 +115,69 @@
   unit: "mixed (kg m^2, kg m^2/s, N m)"
   tolerance: {range: [0.0, 100.0]}
   source: sec. 3, figs. 5-8
+  note: "check (numerics: the run finished with finite estimates): the axes of figs. 6-8 are lost in the scan, so no printed size bounds C^, g^, h^; the D^ axes are fig5_D_within_axes. Largest |estimate| 23.7 (g^2 in the first second)"
+- id: fig8_h_approximated
+  figure: fig8
+  experiments: [adaptive]
+  statement: "fig. 8: approximation of vector h (estimate vs real): h^ of (20) approximates h = J q'' + B q'"
+  metric: rms_ratio
+  args: {experiment: adaptive, estimates: [h1_hat, h2_hat], truths: [h1, h2]}
+  paper: 1.0
+  unit: "-"
+  tolerance: {range: [0.1, 10.0]}
+  source: sec. 3, fig. 8
+  controls:
+    - id: no_h_adaptation
+      overrides: [controller.gamma_h=1.0e-9]
+      why: "the h approximation off (h^ = 0: the control (16) without h^)"
+    - id: reduced_reference_model
+      overrides: [controller.reference_model=reduced]
+      why: "the first delivery's reading of (7) without the tau_d', tau_d'' terms"
+  note: "new (issue 18). Fig. 8 is lost in the scan but for its caption; a figure of the estimate against the real h on one axis is read as h^ of the size of h to an order of magnitude: RMS(h^)/RMS(h) over the 10 s run in [0.1, 10]. With gamma_h = 1e-4 (assumption gamma_h) |h^| <= 0.02 N m while h spans -37..+16 N m: the h approximation is effectively off"
+
+# --- sec. 3: the printed initial reference-model state --------------------------------------------------
+- id: tau_r0_magnitude
+  figure: fig4
+  experiments: [tau_r0_printed_gains]
+  statement: "tau_r(0) = [-0.39, 0.72], equal to tau_d(0): the sizes of both entries"
+  metric: initial_vector_error
+  args: {experiment: tau_r0_printed_gains, signals: [tau_r1, tau_r2], target: [-0.39, 0.72], magnitude: true}
+  paper: 0.0
+  unit: N m
+  tolerance: {abs: 0.008}
+  source: sec. 3
+  controls:
+    - id: run_of_record_kd
+      overrides: ["controller.K_d=[5.0,5.0]"]
+      why: "our run of record's K_d = diag(5, 5) instead of the printed 0.1"
+    - id: run_of_record_weights
+      overrides: ["controller.D0=[0.5,0.1]"]
+      why: "our run of record's initial D^ = diag(0.5, 0.1) instead of zero weights"
+  note: "replaces tau_r0_first (it read the K_d = 5 run and one entry, so it had to fail). On the printed gains with zero weights tau_d(0) = -K_d s(0), both entries; max_i ||tau_r_i(0)| - |printed_i||. Tolerance: the printed two decimals (0.005) plus K_d Lambda times the rounding of q2(0) = 1.94 (0.0025). It depends on the unprinted start of the circle (assumption circle_start): phase 0 gives [0.339, -0.666], phase 0.228 rad [0.383, -0.727]"
+- id: tau_r0_signed
+  figure: fig4
+  experiments: [tau_r0_printed_gains]
+  statement: "tau_r(0) = [-0.39, 0.72], equal to tau_d(0): with signs"
+  metric: initial_vector_error
+  args: {experiment: tau_r0_printed_gains, signals: [tau_r1, tau_r2], target: [-0.39, 0.72]}
+  paper: 0.0
+  unit: N m
+  tolerance: {abs: 0.008}
+  source: sec. 3
+  controls:
+    - id: run_of_record_kd
+      overrides: ["controller.K_d=[5.0,5.0]"]
+      why: "our run of record's K_d = diag(5, 5) instead of the printed 0.1"
+    - id: run_of_record_weights
+      overrides: ["controller.D0=[0.5,0.1]"]
+      why: "our run of record's initial D^ = diag(0.5, 0.1) instead of zero weights"
+  note: "the signs are unexplained: ours are opposite to the printed ones for every start phase of the circle (the best same-sign match over all phases is 0.92 N m off). The text's e = q - q_d is the only reading that gives q' = s + v in (5), and tau_d(0) is a physical torque that does not depend on the error convention"
+
+# --- model checks ---------------------------------------------------------------------------------------
 - id: model_D22
   figure: fig5
   experiments: [adaptive]
+  kind: check
   statement: "true D22 = m2 lc2^2 + I2 = 0.1172 kg m^2"
   metric: signal_max
   args: {experiment: adaptive, signal: D22}
@@ -96,20 +185,23 @@
   unit: kg m^2
   tolerance: {abs: 1.0e-4}
   source: fig. 5 (model check)
+  note: "check: the arithmetic of the printed m2, lc2, I2 (a constant of our model)"
 - id: model_D11_min
   figure: fig5
   experiments: [adaptive]
-  statement: "true D11 ranges over about [0.28, 0.84] (lower end)"
+  kind: check
+  statement: "along the run true D11 = a1 + 2 a3 cos q2 is smallest at the start, D11(q2 = 1.94) = 0.461 kg m^2"
   metric: signal_min
   args: {experiment: adaptive, signal: D11}
-  paper: 0.28
+  paper: 0.4611
   unit: kg m^2
-  tolerance: {abs: 0.05}
+  tolerance: {abs: 1.0e-3}
   source: fig. 5 (model check)
-  note: "0.28 = a1 - 2 a3 needs q2 = pi; along the run q2 stays in [0.28, 1.94] (NOTES.md, sec. 6)"
+  note: "restated (issue 18): the brief's lower end 0.28 = a1 - 2 a3 needs q2 = pi, which this arm never reaches on the circle (q2 stays in [0.32, 1.94]); the range over all q2 is tested in tests/models. Check: our model and the printed q(0)"
 - id: model_D11_max
   figure: fig5
   experiments: [adaptive]
+  kind: check
   statement: "true D11 ranges over about [0.28, 0.84] (upper end)"
   metric: signal_max
   args: {experiment: adaptive, signal: D11}
@@ -117,20 +209,13 @@
   unit: kg m^2
   tolerance: {abs: 0.05}
   source: fig. 5 (model check)
-- id: tau_r0_first
-  figure: fig4
-  experiments: [adaptive]
-  statement: "tau_r(0) = [-0.39, 0.72] equal to tau_d(0) (first entry)"
-  metric: initial_value
-  args: {experiment: adaptive, signal: tau_r1}
-  paper: -0.39
-  unit: N m
-  tolerance: {abs: 0.1}
-  source: sec. 3
-  note: "ours is -K_d s(0) + D^(0) v'(0) with our K_d = 5 (17.6 N m); with the printed K_d = 0.1 and zero weights it is 0.339, the paper's size with the opposite sign (NOTES.md, secs. 1 and 6)"
+  note: "check: a1 + 2 a3 cos q2 at the smallest q2 of the circle (0.829); fig. 5's D11 axis ends at 0.8, below it"
+
+# --- sec. 2.A --------------------------------------------------------------------------------------------
 - id: known_robot_converges
   figure: known_xy
   experiments: [known]
+  kind: check
   statement: "sec. 2.A: with D, C, g known, e -> 0 as t -> infinity"
   metric: max_abs
   args: {experiment: known, signals: [e_x, e_y], t_min: 8.0}
@@ -138,3 +223,4 @@
   unit: m
   tolerance: {abs: 0.01}
   source: sec. 2.A
+  note: "check of our implementation: with the true D, C, g, h the loop is D s' + C s + K_d s = 0 by construction (sec. 2.A has no simulation of its own); K_d = 5 as the FAT run. With the printed 0.1 the error is still 0.12 m at 10 s (known_paper_gains: D/K_d = 1.2-8 s)"

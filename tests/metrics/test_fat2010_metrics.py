@@ -31,3 +31,44 @@ def test_ranges_and_values(results):
     assert initial_value(results, "run", "e_x") == 0.5
     assert signal_range_fraction_inside(results, "run", "a", 0.0, 2.0) == pytest.approx(
         np.mean(np.sin(np.linspace(0.0, 10.0, 101)) >= 0.0))
+
+
+def test_fig5_and_fig8_metrics(results):
+    from repro.metrics.fat2010 import max_of_minima, min_fraction_inside_each, relative_rms_error
+
+    # b = -2 everywhere: inside [-3, -1] always, inside [0, 1] never; a = sin t inside [-1, 1] always
+    assert min_fraction_inside_each(results, "run", ["a", "b"], [[-1.0, 1.0], [-3.0, -1.0]]) == 1.0
+    assert min_fraction_inside_each(results, "run", ["a", "b"], [[-1.0, 1.0], [0.0, 1.0]]) == 0.0
+    with pytest.raises(ValueError):
+        min_fraction_inside_each(results, "run", ["a", "b"], [[-1.0, 1.0]])
+    # min sin t on [0, 10] is about -1, min b = -2: the larger minimum is sin's
+    assert max_of_minima(results, "run", ["a", "b"]) == pytest.approx(-1.0, abs=2e-3)
+    assert max_of_minima(results, "run", ["a"], t_max=1.0) == pytest.approx(0.0)
+    # an estimate at zero has relative error 1; the truth itself 0; half the truth 0.5
+    data = results["run"].data.assign(zero=0.0, half=0.5 * results["run"].data["a"])
+    res = {"run": Result("run", data)}
+    assert relative_rms_error(res, "run", ["zero"], ["a"]) == pytest.approx(1.0)
+    assert relative_rms_error(res, "run", ["a"], ["a"]) == 0.0
+    assert relative_rms_error(res, "run", ["half", "zero"], ["a", "b"]) == pytest.approx(
+        np.sqrt((np.mean((0.5 * data["a"]) ** 2) + 4.0) / (np.mean(data["a"] ** 2) + 4.0)))
+
+
+def test_initial_vector_error(results):
+    from repro.metrics.fat2010 import initial_vector_error
+
+    # e_x(0) = 0.5, b(0) = -2
+    assert initial_vector_error(results, "run", ["e_x", "b"], [0.5, -2.0]) == 0.0
+    assert initial_vector_error(results, "run", ["e_x", "b"], [-0.5, 2.0]) == pytest.approx(4.0)
+    assert initial_vector_error(results, "run", ["e_x", "b"], [-0.5, 2.0], magnitude=True) == 0.0
+    assert initial_vector_error(results, "run", ["e_x", "b"], [0.4, 2.1], magnitude=True) == pytest.approx(0.1)
+
+
+def test_rms_ratio(results):
+    from repro.metrics.fat2010 import rms_ratio
+
+    data = results["run"].data.assign(zero=0.0, half=0.5 * results["run"].data["a"])
+    res = {"run": Result("run", data)}
+    assert rms_ratio(res, "run", ["half"], ["a"]) == pytest.approx(0.5)
+    assert rms_ratio(res, "run", ["zero"], ["a"]) == 0.0
+    assert rms_ratio(res, "run", ["b", "half"], ["b", "a"], t_min=2.0) == pytest.approx(np.sqrt(
+        (4.0 + np.mean((0.5 * data["a"][data["t"] >= 2.0]) ** 2)) / (4.0 + np.mean(data["a"][data["t"] >= 2.0] ** 2))))
