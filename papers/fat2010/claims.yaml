@@ -82,7 +82,7 @@
     - id: reduced_reference_model
       overrides: [controller.reference_model=reduced]
       why: "the first delivery's reading of (7) without the tau_d', tau_d'' terms"
-  note: "one claim for the four panels (they measured one thing: fig5_D11/D12/D21/D22_within_axis before): the smallest over the four elements of the fraction of samples inside the printed axis; 0.95 allows the first-second transient. Per element: D^11, D^12 1.0, D^21 0.999 (dips to -0.053), D^22 0.48 (swings over [0.069, 0.246] in the first seconds). D^22 depends on the unprinted D0 and gamma_D (assumptions initial_weights, adaptation_gains)"
+  note: "one claim for the four panels (they measured one thing: fig5_D11/D12/D21/D22_within_axis before): the smallest over the four elements of the fraction of samples inside the printed axis; 0.95 allows the first-second transient. Per element: D^11, D^12 1.0, D^21 0.999 (dips to -0.053), D^22 0.48 (swings over [0.069, 0.246] in the first seconds). The D0 and gamma_D alternatives do not rescue it; another start of the circle does (assumption circle_start, nearest_to_start: 1.0)"
 - id: fig5_D_offdiag_dips_below_zero
   figure: fig5
   experiments: [adaptive]
@@ -100,7 +100,7 @@
     - id: reduced_reference_model
       overrides: [controller.reference_model=reduced]
       why: "the first delivery's reading of (7) without the tau_d', tau_d'' terms"
-  note: "new (issue 18: 'pair the axis claims with D^ adapts'). Only the estimates can fill the negative parts of these two panels: both minima below zero, the larger of the two minima between the D21 axis' lower end (-0.05) and a tenth of it (-0.005, the order of magnitude). Ours: D^12 reaches only -0.0033, D^21 -0.053"
+  note: "new (issue 18: 'pair the axis claims with D^ adapts'). Only the estimates can fill the negative parts of these two panels: both minima below zero, the larger of the two minima between the D21 axis' lower end (-0.05) and a tenth of it (-0.005, the order of magnitude). Ours: D^12 reaches only -0.0033, D^21 -0.053. It fails only on the run of record: the printed K_d = 0.1, the reduced model, omega_r 300, gamma_g 300, gamma_h 10, zero weights, sigma 1e-2 and exact rates each make it pass (NOTES.md, 'Controls, kinds and assumptions')"
 
 # --- figs. 6-8 -------------------------------------------------------------------------------------------
 - id: estimates_bounded
