@@ -144,7 +144,7 @@
   args: {experiment: tau_r0_printed_gains, signals: [tau_r1, tau_r2], target: [-0.39, 0.72], magnitude: true}
   paper: 0.0
   unit: N m
-  tolerance: {abs: 0.008}
+  tolerance: {abs: 0.0075}
   source: sec. 3
   controls:
     - id: run_of_record_kd
@@ -162,7 +162,7 @@
   args: {experiment: tau_r0_printed_gains, signals: [tau_r1, tau_r2], target: [-0.39, 0.72]}
   paper: 0.0
   unit: N m
-  tolerance: {abs: 0.008}
+  tolerance: {abs: 0.0075}
   source: sec. 3
   controls:
     - id: run_of_record_kd
