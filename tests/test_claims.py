@@ -130,7 +130,7 @@ def test_paper_claim_experiments() -> None:
     assert by_id["fig3_error_max"].experiments == ("fig3",)
     assert by_id["fig5_rk_does_not_improve"].experiments == ("fig5", "fig3")
     assert by_id["fig6_like_fig4"].experiments == ("fig6", "fig4")
-    assert by_id["fig4_y_over_x_error"].experiments == ("fig4",)
+    assert by_id["fig4_y_over_x_error"].experiments == ("fig4", "fig6")
 
 
 def claim_item(**overrides: Any) -> dict[str, Any]:

@@ -15,6 +15,103 @@ paper:
   citation: >-
     Veldpaus, B.J.A. (1996). Direct CRCTC of a flexible TT-manipulator. DCT rapporten 1996.002
     (WFW report 96.002), Eindhoven University of Technology.
+  # Unprinted or ambiguous inputs (DESIGN.md, "Assumptions"; issue 14). `why` gives the printed evidence
+  # and the criterion; where the criterion was written before the claims were looked at, it says so. Each
+  # alternative is a list of overrides applied to every experiment; which claims flip under it is in
+  # papers/veldpaus1996/NOTES.md, "Controls, kinds and assumptions".
+  assumptions:
+    k_units:
+      text: >-
+        "In all simulations, the spindle flexibility k is set to k = 0.46 [N/m]" (sec. 5.1); App. A prints
+        K = k [[1,0,-1],[0,0,0],[-1,0,1]] on the belt-wheel angles (r = 0.01 m, Table 1)
+      reading: >-
+        0.46 N/m between the two rims (spring torque k r^2 (phi1 - phi3)), model.k=0.46
+      why: >-
+        criterion of NOTES.md sec. 3, written before the claims: the paper's explicit Euler at 100 Hz
+        stays bounded over its 8 s and 40 s runs; the torsional reading (4600 N/m) diverges within 1.6 s.
+        Issue 15's second criterion (the spindle can move the left slide against w3 = 20 N) is NOT met by
+        this reading: the spring force k d theta is about 0.2 N, the left slide's speed stays near 1 % of
+        the right one's in fig3; k = 460 N/m meets both criteria (left/right speed 0.86, Euler bounded)
+      alternatives:
+        k_n_per_cm: [model.k=46]     # "0.46 N/cm" (a dropped "c" of the scan)
+        k_n_per_mm: [model.k=460]    # "0.46 N/mm" (a dropped "m"): meets both criteria above
+        k_torsional: [model.k=4600]  # 0.46 N m/rad on the belt-wheel angles, literally App. A's K
+    friction_units:
+      text: >-
+        Table 1: "w1 = 30, w2 = 9, w3 = 20 [Nm]" (the Coulomb friction of the three coordinates)
+      reading: >-
+        rim forces in N: friction torques r w_i sign(r phi_i'), model.w=[30,9,20]
+      why: >-
+        NOTES.md sec. 3, before the claims: the unit "[Nm]" does not fit 1 cm belt wheels literally (30 N m
+        on a 1 cm wheel is 3000 N at the rim); the literal reading also makes the left slide's friction
+        slope r^2 w3 / v_s about 1.7e4 1/s, far past explicit Euler's 2/dt = 200 1/s, so the paper's Euler
+        runs could not stay bounded: it is not declared as an alternative
+      alternatives:
+        w_newton_millimetre: ["model.w=[3,0.9,2]"]   # "[Nmm]" torques: 30 N mm = 3 N at the rim
+    friction_smoothing:
+      text: >-
+        eq. (1): "w is the column with friction" (Coulomb: sign of the velocity); nothing on how sign() is
+        integrated; sec. 5.4 blames its RK result on "numerical problems"
+      reading: >-
+        sign(v) -> tanh(v / 0.05 m/s), model.friction_smoothing=0.05
+      why: >-
+        NOTES.md sec. 3, a numerical criterion written before the claims: the smallest round v_s for which
+        neither the adaptive RK's steps collapse at velocity reversals nor explicit Euler chatters on the
+        unactuated left slide (slope r^2 w3 / v_s below 2/dt). Exact sign() (model.friction_smoothing=0)
+        is the paper's model but did not finish fig5 (RK) within 5 minutes here, so it is not declared
+      alternatives:
+        sharper_0p01: [model.friction_smoothing=0.01]   # five times sharper: Euler chatters on the left slide
+    gains:
+      text: >-
+        the gains Lambda, K_D*, K_P* of eqs. (5) are not printed (the scan lost them); "the system input
+        remains very small, so ... it seems to be possible to improve tracking by tuning" (sec. 5.2)
+      reading: >-
+        Lambda = diag(5, 5) 1/s, K_D* = diag(20, 20, 1), K_P* = diag(100, 100, 1) (conf/controller/crctc.yaml)
+      why: >-
+        NOTES.md sec. 4, not tuned to any figure: per-axis error time constants between 0.1 and 1 s, slow
+        against 100 Hz sampling and comparable to the 2 s period; small positive flexible gains
+      alternatives:
+        kp_x3: ["controller.K_P=[300,300,1]"]
+        lambda_x2: ["controller.Lambda=[10,10]"]
+    initial_error_start:
+      text: >-
+        fig8 (sec. 8.5): "the end-effector starts in the origin with velocity zero"; figs 4 and 6 (secs.
+        5.3, 5.5) print only that "an initial tracking error is present"
+      reading: >-
+        figs 4 and 6 start like fig8: at the origin at rest, theta = 0 (sim.p0=[0,0,0], sim.pd0=[0,0,0])
+      why: >-
+        the only start the text prints, and the one that makes fig4's path pass (-0.1, 0) from inside
+        the circle; chosen before the claims (NOTES.md sec. 8)
+      alternatives:
+        # at rest on the circle's start point (a velocity error only). One override set applies to every
+        # experiment, so this also moves fig8's start (printed) and fig4_kp_x10's: read its fig8 rows so.
+        at_rest_on_circle: ["sim.p0=[0.1,0,0]"]
+    circle_direction:
+      text: >-
+        "a circle with a radius of 0.1 [m] and an angular velocity of 7r [~ad/s]" (sec. 5.1, pi rad/s);
+        the start point and the direction are not printed
+      reading: >-
+        counter-clockwise from (0.1, 0): x_d = 0.1 cos(pi t), y_d = 0.1 sin(pi t)
+      why: >-
+        the two instants the text prints: the path passes (-0.1, 0) at 3 s (sec. 5.3) and (0, 0.1) at
+        2.5 s (sec. 5.5); this reading puts the desired circle at both (so fig4/6_passes_point_time are
+        checks). Written from the text before the claims
+      alternatives:
+        clockwise: [trajectory.omega=-3.141592653589793]   # passes (0, -0.1) at 2.5 s: contradicts sec. 5.5
+    periodic_solver:
+      text: >-
+        sec. 8.2: the periodic two-point boundary-value problem solved with the transition matrix (eqs.
+        15-17, linear); sec. 8.7: "the reference trajectory p_d is determined from equation (21)" (the
+        non-linear perfect-tracking equation)
+      reading: >-
+        the periodic orbit of the non-linear eq. (21) by Newton shooting, started from the linear solution
+        (17) (controller.periodic_solver=nonlinear)
+      why: >-
+        NOTES.md sec. 6, before the claims: sec. 8.7's sentence, and the linear solution's amplitude
+        (0.52 rad in theta) lies far outside the small-deformation range its linearisation assumes.
+        Sec. 8.2's method is the linear one, so the paper's own computation may be the alternative
+      alternatives:
+        linear_bvp: [controller.periodic_solver=linear]
   experiments:
     fig3:
       description: Euler at 100 Hz, no initial tracking error (sec. 5.2)
@@ -38,6 +135,12 @@ paper:
       description: off-line periodic reference, Euler, starting at the origin at rest (sec. 8.5)
       overrides: [integrator=euler, controller.reference=periodic, sim.initial=given, "sim.p0=[0,0,0]",
                   "sim.pd0=[0,0,0]", sim.duration=40.0]
+    fig4_kp_x10:
+      description: >-
+        fig4 with the proportional gains raised tenfold (secs. 5.3, 5.6: "instability occurring when the
+        proportional controller parameters are increased")
+      overrides: [integrator=euler, sim.initial=given, "sim.p0=[0,0,0]", "sim.pd0=[0,0,0]",
+                  "controller.K_P=[1000,1000,1]"]
 
   # Figures as the report draws them: four panels (x and y against time, the tracking errors, the
   # inputs, the X-Y path). Axis limits are the printed ones where the scan kept them (NOTES.md lists the

@@ -6,7 +6,7 @@ from typing import Mapping, Sequence
 
 import numpy as np
 
-from repro.metrics import metric, need
+from repro.metrics import MissingResult, metric, need
 from repro.results import Result
 
 
@@ -125,3 +125,26 @@ def error_ratio(results: Mapping[str, Result], experiment: str, numerator: Seque
     """max|numerator signals| over max|denominator signals| in one experiment's window."""
     return (max_abs(results, experiment, numerator, t_min, t_max)
             / max_abs(results, experiment, denominator, t_min, t_max))
+
+
+@metric("max_error_ratio")
+def max_error_ratio(results: Mapping[str, Result], experiments: Sequence[str], numerator: Sequence[str],
+                    denominator: Sequence[str], t_min: float | None = None,
+                    t_max: float | None = None) -> float:
+    """The largest ``error_ratio`` over several experiments (one statement made of several runs, e.g.
+    "again y is tracked while x is not": it holds only if it holds for each)."""
+    return max(error_ratio(results, e, numerator, denominator, t_min, t_max) for e in experiments)
+
+
+@metric("diverged")
+def diverged(results: Mapping[str, Result], experiment: str) -> float:
+    """1.0 when ``experiment`` diverged (a state past the integrator's bound, NaN or inf), 0.0 when it
+    ran to its end; MissingResult when it is absent or failed for another reason."""
+    res = results.get(experiment)
+    if res is None:
+        raise MissingResult(f"experiment {experiment!r} has no result")
+    if res.status == "diverged":
+        return 1.0
+    if res.ok:
+        return 0.0
+    raise MissingResult(f"experiment {experiment!r} is {res.status}: {res.message}")
