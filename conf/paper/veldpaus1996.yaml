@@ -86,18 +86,6 @@ paper:
         # at rest on the circle's start point (a velocity error only). One override set applies to every
         # experiment, so this also moves fig8's start (printed) and fig4_kp_x10's: read its fig8 rows so.
         at_rest_on_circle: ["sim.p0=[0.1,0,0]"]
-    circle_direction:
-      text: >-
-        "a circle with a radius of 0.1 [m] and an angular velocity of 7r [~ad/s]" (sec. 5.1, pi rad/s);
-        the start point and the direction are not printed
-      reading: >-
-        counter-clockwise from (0.1, 0): x_d = 0.1 cos(pi t), y_d = 0.1 sin(pi t)
-      why: >-
-        the two instants the text prints: the path passes (-0.1, 0) at 3 s (sec. 5.3) and (0, 0.1) at
-        2.5 s (sec. 5.5); this reading puts the desired circle at both (so fig4/6_passes_point_time are
-        checks). Written from the text before the claims
-      alternatives:
-        clockwise: [trajectory.omega=-3.141592653589793]   # passes (0, -0.1) at 2.5 s: contradicts sec. 5.5
     periodic_solver:
       text: >-
         sec. 8.2: the periodic two-point boundary-value problem solved with the transition matrix (eqs.

@@ -20,7 +20,8 @@
   note: >-
     the size and the persistence in one claim (was fig3_error_max over 0-8 s and fig3_error_not_decaying,
     a late/early ratio that is near 1 for any periodic error): the max over the last two periods. 5 mm
-    +-50 % is the printed number, read to the half; the size depends on the lost gains (NOTES.md, Gains)
+    +-50 % is the printed number, read to the half; the size depends on the lost gains: K_P x 3 (2.44 mm)
+    and Lambda x 2 (2.33 mm) fall just below the range (assumption gains)
   controls:
     - id: continuous_controller
       overrides: [integrator=rk45, integrator.hold=false]
@@ -59,9 +60,9 @@
   tolerance: {range: [0.05, 0.5]}
   source: sec. 5.2, fig. 3 (input panel)
   note: >-
-    each input inside the printed axis, to an order of magnitude below it. Ours peaks at about 1 N m:
-    J1/r^2 = 22 kg of motor inertia at the circle's 1 m/s^2 and the 30 N rim friction (0.3 N m) alone
-    leave the axis; the friction reading decides part of it (NOTES.md, Controls, kinds and assumptions)
+    each input inside the printed axis, to an order of magnitude below it. Ours peaks at about 1 N m
+    (M*_xx = 37 kg at the circle's 1 m/s^2 is 0.37 N m, the 30 N rim friction 0.3 N m); no declared
+    alternative brings it inside (0.91 to 2.5 N m): robust within what we declared
   controls:
     - id: frictionless
       overrides: ["model.w=[0,0,0]"]
@@ -98,7 +99,8 @@
   source: sec. 5.3
   note: >-
     1 cm is our reading of "passed" on the printed X-Y axis [-0.2, 0.2] m (a line width). Passed at 11 mm
-    at t = 3.0 s: our error after an initial error decays with the chosen gains (NOTES.md, Deviations)
+    at t = 3.0 s; it passes with K_P x 3 (5.5 mm) or a start at rest on the circle (assumptions gains,
+    initial_error_start), and under the continuous-controller control (9.9 mm)
   controls:
     - id: continuous_controller
       overrides: [integrator=rk45, integrator.hold=false]
@@ -157,7 +159,7 @@
   note: >-
     fig4's and fig6's statements in one claim (was fig4_y_over_x_error and fig6_y_over_x_error: one
     quantity, fig6 being practically fig4); the larger of the two ratios. 0.2 is our reading of "<<"
-    ("entirely", "perfectly"). Ours about a quarter; it depends on the stiffness reading (NOTES.md)
+    ("entirely", "perfectly"). Ours about a quarter; it passes (0.13) at k = 460 N/m (assumption k_units)
   controls:
     - id: frictionless
       overrides: ["model.w=[0,0,0]"]
@@ -181,7 +183,8 @@
   note: >-
     1 = the Euler run of fig4 with K_P raised tenfold diverges. A tenfold raise is our reading of
     "increased in order to reduce the tracking error" (it brings fig4's late error from 11 to 4.5 mm);
-    ours stays bounded; K_P x 100 diverges at 0.67 s under Euler and not with a continuous controller
+    ours stays bounded; K_P x 100 diverges at 0.67 s under Euler and not with a continuous controller.
+    Only the torsional stiffness passes it, where every Euler run diverges whatever the gains
   controls:
     - id: continuous_controller
       overrides: [integrator=rk45, integrator.hold=false]
@@ -203,9 +206,9 @@
   tolerance: {range: [1.0, null]}
   source: sec. 5.4
   note: >-
-    our adaptive RK with the input held over 10 ms is accurate: smaller error than Euler under every
-    declared alternative, exact-sign friction excepted where it did not run (NOTES.md, Controls, kinds
-    and assumptions); the paper attributes its result to its own numerics
+    our adaptive RK with the input held over 10 ms is accurate: smaller error than Euler (0.32 to 0.72)
+    under every declared alternative that runs (the torsional stiffness diverges under Euler); exact
+    sign() friction did not finish an RK run and is untested. The paper blames its own numerics
   controls:
     - id: frictionless
       overrides: ["model.w=[0,0,0]"]
@@ -224,7 +227,9 @@
   unit: "-"
   tolerance: {range: [1.0, null]}
   source: sec. 5.4
-  note: "the friction reading decides it (NOTES.md, Controls, kinds and assumptions)"
+  note: >-
+    not a numerics question here: it passes (1.73) with Table 1's w read as N mm torques (assumption
+    friction_units), and also under both controls (K_P x 10: 1.03, no friction: 1.52)
   controls:
     - id: kp_x10
       overrides: ["controller.K_P=[1000,1000,1]"]
@@ -449,7 +454,7 @@
   source: sec. 8.5, fig. 8
   note: >-
     "several metres" (lower bound, as before) and the printed x axis, which ends at 4 m (upper bound, new).
-    Ours stays within 0.15 m under every declared alternative (NOTES.md)
+    Ours 0.15 m; within 0.35 m under every declared alternative (0.35 with the linear BVP)
   controls:
     - id: continuous_controller
       overrides: [integrator=rk45, integrator.hold=false]
