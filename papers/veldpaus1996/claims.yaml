@@ -502,3 +502,29 @@
     - id: online_reference
       overrides: [controller.reference=online]
       why: "the on-line reference equation of sec. 5 instead of the off-line periodic reference"
+
+# ------------------------------------------------------------------------------------------ sec. 9.1
+- id: conclusion_deformation_large
+  figure: fig7
+  experiments: [fig7]
+  kind: reproduction
+  statement: >-
+    (with the off-line reference) "with systems without an initial tracking error, performance seems to
+    be acceptable, but the deformation is large"
+  metric: max_abs
+  args: {experiment: fig7, signals: [theta]}
+  paper: "large"
+  unit: rad
+  tolerance: {range: [0.1, null]}
+  source: sec. 9.1 (fig. 7's run, sec. 8.4)
+  note: >-
+    "large" read as beyond the small-deformation range of fig8_deformation_small (0.1 rad), the
+    threshold of that claim; added after the sensitivity run (it is the conclusion's counterpart of
+    fig8's "remains small", and the two discriminate between the stiffness readings)
+  controls:
+    - id: stiff_spindle
+      overrides: [model.k=4600]
+      why: "a stiff spindle (k = 0.46 N m/rad read as a torsion spring): the simpler, nearly rigid model"
+    - id: continuous_controller
+      overrides: [integrator.hold=false]
+      why: "RK with the input recomputed at every stage (the continuous loop of sec. 4)"
