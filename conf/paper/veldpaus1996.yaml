@@ -27,8 +27,11 @@ paper:
       reading: >-
         0.46 N/m between the two rims (spring torque k r^2 (phi1 - phi3)), model.k=0.46
       why: >-
-        criterion of NOTES.md sec. 3, written before the claims: the paper's explicit Euler at 100 Hz
+        the decisive criterion of NOTES.md sec. 3 is not a claim: the paper's explicit Euler at 100 Hz
         stays bounded over its 8 s and 40 s runs; the torsional reading (4600 N/m) diverges within 1.6 s.
+        NOTES sec. 3 also cites, as support, fig3's large deformation and the Floquet multipliers' k -> 0
+        limit, which are claim values (conclusion_deformation_large, floquet_multipliers_equal_one): the
+        reading is not independent of them, though 0.46 itself is printed and nothing was tuned.
         Issue 15's second criterion (the spindle can move the left slide against w3 = 20 N) is NOT met by
         this reading: the spring force k d theta is about 0.2 N, the left slide's speed stays near 1 % of
         the right one's in fig3; k = 460 N/m meets both criteria (left/right speed 0.86, Euler bounded)

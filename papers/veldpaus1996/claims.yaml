@@ -520,7 +520,8 @@
   note: >-
     "large" read as beyond the small-deformation range of fig8_deformation_small (0.1 rad), the
     threshold of that claim; added after the sensitivity run (it is the conclusion's counterpart of
-    fig8's "remains small", and the two discriminate between the stiffness readings)
+    fig8's "remains small", and the two discriminate between the stiffness readings). NOTES sec. 3 cited
+    fig3's large deformation in support of the rim reading of k, so that reading is not independent of it
   controls:
     - id: stiff_spindle
       overrides: [model.k=4600]
