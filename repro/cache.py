@@ -5,24 +5,28 @@ canonical JSON, output locations and the paper's figure declarations left out, (
 ``repro`` package, and (3) the versions of Python and of the numerical dependencies. Nothing else
 influences a Result, so an unchanged key means an unchanged Result; any change of one part is a miss.
 An index remembers the parts of the last key per experiment, so that a miss can say what changed.
-Entries are written atomically; an unreadable entry is ignored and recomputed.
+Every entry carries a manifest of its files' sha256 digests, checked on read: a truncated, altered or
+planted file is a miss ("cache entry corrupt: ...: recomputed"). Entries are written atomically, and a
+failure to use the cache is a warning, never a lost run.
 """
 
 from __future__ import annotations
 
+import errno
 import hashlib
 import json
 import os
+import secrets
 import shutil
 import sys
-import tempfile
+import time
 from dataclasses import dataclass
 from functools import lru_cache
 from importlib import metadata
 from pathlib import Path
 from typing import Any
 
-from repro.results import Result, load_result, save_result
+from repro.results import FileLock, Result, load_result, save_result
 
 PACKAGE_DIR = Path(__file__).resolve().parent
 _DEPENDENCIES = ("numpy", "scipy", "pandas", "hydra-core", "omegaconf", "cvxpy", "clarabel")
@@ -88,11 +92,80 @@ class Lookup:
     reason: str
 
 
+MANIFEST = "manifest.json"  # in each entry: the sha256 of every other file of the entry
+_STALE_TMP_S = 3600.0  # a cache writer's temporary folder older than this was left by a killed run
+
+
+def _file_digest(path: Path) -> str:
+    h = hashlib.sha256()
+    with open(path, "rb") as fh:
+        for block in iter(lambda: fh.read(1 << 20), b""):
+            h.update(block)
+    return h.hexdigest()
+
+
+def _files(folder: Path) -> list[str]:
+    """The files under ``folder`` (relative POSIX paths), the manifest left out."""
+    return sorted(p.relative_to(folder).as_posix() for p in folder.rglob("*")
+                  if not p.is_dir() and p.name != MANIFEST)
+
+
+def write_manifest(folder: Path) -> None:
+    """Record the sha256 of every file under ``folder`` in ``folder/manifest.json``."""
+    files = {name: _file_digest(folder / name) for name in _files(folder)}
+    (folder / MANIFEST).write_text(json.dumps({"version": 1, "files": files}, indent=1, sort_keys=True))
+
+
+def verify(folder: Path) -> str | None:
+    """None when ``folder`` holds exactly the files its manifest lists, each with its digest; otherwise
+    what is wrong. An OSError (an entry that cannot be read) propagates."""
+    try:
+        manifest = json.loads((folder / MANIFEST).read_text())
+    except FileNotFoundError:
+        return "no manifest"
+    except (ValueError, UnicodeDecodeError):
+        return "manifest unreadable"
+    listed = manifest.get("files") if isinstance(manifest, dict) else None
+    if not isinstance(listed, dict) or not listed:
+        return "manifest unreadable"
+    present = _files(folder)
+    extra = sorted(set(present) - set(listed))
+    if extra:
+        return f"unexpected file {extra[0]}"
+    for name, digest in sorted(listed.items()):
+        path = folder / name
+        if name not in present:
+            return f"{name} missing"
+        if _file_digest(path) != digest:
+            return f"{name} does not match its checksum"
+    return None
+
+
+def _warn(message: str) -> None:
+    print(f"[repro] warning: {message}", file=sys.stderr, flush=True)
+
+
 class ResultCache:
-    """Results on disk under ``root/<key[:2]>/<key>/``, plus ``root/index.json``."""
+    """Results on disk under ``root/<key[:2]>/<key>/``, plus ``root/index.json``.
+
+    An entry is ``data/result.csv`` (floats at full precision), ``data/result.json`` and a manifest of
+    their sha256 digests, checked on every read: a truncated, altered or planted file makes the entry a
+    miss that says so, and the Result is recomputed and stored again. Entries are built in a temporary
+    folder and renamed into place, with the umask's permissions; an existing valid entry of the same key
+    (another writer was first) is success. The cache only ever saves work: a failure to read or write it
+    (a read-only or full ``cache_dir``, another user's entry) is a warning on stderr and the run goes on.
+    """
 
     def __init__(self, root: Path) -> None:
         self.root = Path(root)
+        self._warned: set[str] = set()
+
+    def _warn_once(self, what: str, exc: BaseException) -> None:
+        if what not in self._warned:
+            self._warned.add(what)
+            detail = exc.strerror if isinstance(exc, OSError) and exc.strerror else str(exc)
+            where = f" ({exc.filename})" if isinstance(exc, OSError) and exc.filename else ""
+            _warn(f"cache_dir={self.root}: {what}: {detail}{where}; the run goes on without it")
 
     def _entry(self, key: CacheKey) -> Path:
         return self.root / key.value[:2] / key.value
@@ -107,38 +180,108 @@ class ResultCache:
     def get(self, scope: str, key: CacheKey) -> Lookup:
         """The stored Result of ``key`` (``scope`` names the experiment, e.g. ``paper/fig3``)."""
         entry = self._entry(key)
-        if entry.is_dir():
-            res = load_result(entry, "result")
-            if res is not None and res.status in ("ok", "diverged"):
+        try:
+            present = entry.is_dir()
+        except OSError:
+            present = False
+        if present:
+            try:
+                problem = verify(entry)
+                res = load_result(entry, "result") if problem is None else None
+            except OSError as exc:
+                self._warn_once("cannot read an entry", exc)
+                return Lookup(None, f"cache entry unreadable ({exc.strerror or exc}): recomputed")
+            if problem is None and (res is None or res.status not in ("ok", "diverged")):
+                problem = "result unreadable"
+            if problem is None:
+                assert res is not None
+                self._remember(scope, key)
                 return Lookup(res, f"cached (key {key.value[:12]})")
-            reason = "cache entry unreadable: recomputed"
-        else:
-            last = self._index().get(scope)
-            if not last:
-                reason = "no cache entry (first run)"
-            else:
-                changed = [part for part in ("config", "code", "dependencies")
-                           if last.get(part) != getattr(key, part)]
-                reason = "computed: " + (", ".join(changed) + " changed" if changed else
-                                         "cache entry missing")
-        return Lookup(None, reason)
+            return Lookup(None, f"cache entry corrupt: {problem}: recomputed")
+        last = self._index().get(scope)
+        if not last:
+            return Lookup(None, "no cache entry (first run)")
+        changed = [part for part in ("config", "code", "dependencies") if last.get(part) != getattr(key, part)]
+        return Lookup(None, "computed: " + (", ".join(changed) + " changed" if changed else
+                                            "cache entry missing"))
 
     def put(self, scope: str, key: CacheKey, result: Result) -> None:
-        """Store a Result (failed ones are not stored) and record the key parts for ``scope``."""
+        """Store a Result (failed ones are not stored) and record the key parts for ``scope``; never
+        raises for an I/O failure (a warning on stderr instead)."""
         if result.status == "failed":
             return
+        try:
+            self._store(key, result)
+        except OSError as exc:
+            self._warn_once(f"cannot store {scope}", exc)
+            return
+        self._remember(scope, key)
+
+    def _store(self, key: CacheKey, result: Result) -> None:
         entry = self._entry(key)
         entry.parent.mkdir(parents=True, exist_ok=True)
-        tmp = Path(tempfile.mkdtemp(prefix=".tmp-", dir=entry.parent))
-        stored = Result("result", result.data, result.scalars, result.status, result.message,
-                        result.wall_s, result.sim_s)
-        save_result(stored, tmp)
-        if entry.exists():
-            shutil.rmtree(entry, ignore_errors=True)
-        os.replace(tmp, entry)
-        index = self._index()
-        index[scope] = {"config": key.config, "code": key.code, "dependencies": key.dependencies}
-        fd, name = tempfile.mkstemp(prefix=".index-", dir=self.root)
-        with os.fdopen(fd, "w") as fh:
-            json.dump(index, fh, indent=1, sort_keys=True)
-        os.replace(name, self.root / "index.json")
+        # os.mkdir, not mkdtemp: the umask's permissions, so that a shared cache stays shared
+        tmp = entry.parent / f".tmp-{key.value[:12]}-{os.getpid()}-{secrets.token_hex(4)}"
+        os.mkdir(tmp)
+        try:
+            stored = Result("result", result.data, result.scalars, result.status, result.message,
+                            result.wall_s, result.sim_s)
+            save_result(stored, tmp, float_format=None)  # full precision: cached == fresh
+            write_manifest(tmp)
+            self._install(tmp, entry)
+        finally:
+            shutil.rmtree(tmp, ignore_errors=True)
+        self._sweep_stale(entry.parent)
+
+    def _install(self, tmp: Path, entry: Path) -> None:
+        """Rename ``tmp`` to ``entry``; a valid entry already there is success, a corrupt one is
+        replaced."""
+        for _ in range(3):
+            try:
+                os.rename(tmp, entry)
+                return
+            except OSError as exc:
+                if exc.errno not in (errno.ENOTEMPTY, errno.EEXIST):
+                    raise
+            if verify(entry) is None:  # another writer stored this key first: same key, same Result
+                return
+            trash = entry.parent / f".tmp-{entry.name[:12]}-corrupt-{os.getpid()}-{secrets.token_hex(4)}"
+            try:
+                os.rename(entry, trash)
+            except FileNotFoundError:  # another writer moved it first
+                continue
+            shutil.rmtree(trash, ignore_errors=True)
+        raise OSError(errno.EEXIST, "an entry kept reappearing while it was being replaced", str(entry))
+
+    @staticmethod
+    def _sweep_stale(folder: Path) -> None:
+        """Remove temporary folders that killed writers left (old enough not to be in use)."""
+        now = time.time()
+        try:
+            for p in folder.iterdir():
+                if p.name.startswith(".tmp-") and now - p.stat().st_mtime > _STALE_TMP_S:
+                    shutil.rmtree(p, ignore_errors=True)
+        except OSError:
+            pass
+
+    def _remember(self, scope: str, key: CacheKey) -> None:
+        """Record the key parts of ``scope``'s latest run (on hits too, so a later miss says what
+        changed since the Result in use); a failure is a warning."""
+        parts = {"config": key.config, "code": key.code, "dependencies": key.dependencies}
+        if self._index().get(scope) == parts:
+            return
+        try:
+            self.root.mkdir(parents=True, exist_ok=True)
+            with FileLock(self.root / ".index.lock"):
+                index = self._index()
+                index[scope] = parts
+                name = self.root / f".index-{os.getpid()}-{secrets.token_hex(4)}"
+                try:
+                    with open(name, "x") as fh:  # the umask's permissions (mkstemp's are 0600)
+                        json.dump(index, fh, indent=1, sort_keys=True)
+                    os.replace(name, self.root / "index.json")
+                finally:
+                    if name.exists():
+                        name.unlink()
+        except OSError as exc:
+            self._warn_once("cannot update index.json", exc)

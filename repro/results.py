@@ -2,22 +2,31 @@
 
 Figures and claims read Results only; re-plotting never re-simulates. A results folder is replaced
 atomically: everything is written into a sibling temporary folder which is then swapped in, so an
-interrupted run leaves the previous results whole.
+interrupted run leaves the previous results whole; writers of one folder take turns (a lock file beside
+it).
 """
 
 from __future__ import annotations
 
+import ctypes
+import errno
 import json
 import math
 import os
+import secrets
 import shutil
-import tempfile
+import sys
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
 import numpy as np
 import pandas as pd
+
+try:
+    import fcntl
+except ImportError:  # not POSIX: writers are not serialized
+    fcntl = None  # type: ignore[assignment]
 
 
 @dataclass(frozen=True)
@@ -69,11 +78,16 @@ def to_json(value: Any) -> str:
     return json.dumps(_jsonable(value), indent=2, sort_keys=False) + "\n"
 
 
-def save_result(result: Result, folder: Path) -> None:
+#: how a results folder stores floats (10 significant digits); ``None``: the shortest text that reads back
+#: as the same float (the cache's choice, so that cached and fresh values agree to the last bit)
+RESULTS_FLOAT_FORMAT: str | None = "%.10g"
+
+
+def save_result(result: Result, folder: Path, float_format: str | None = RESULTS_FLOAT_FORMAT) -> None:
     """Write ``data/<id>.csv`` and ``data/<id>.json`` (scalars and status) under ``folder``."""
     data_dir = folder / "data"
     data_dir.mkdir(parents=True, exist_ok=True)
-    result.data.to_csv(data_dir / f"{result.experiment}.csv", index=False, float_format="%.10g")
+    result.data.to_csv(data_dir / f"{result.experiment}.csv", index=False, float_format=float_format)
     meta = {"experiment": result.experiment, "scalars": result.scalars, **result.summary()}
     (data_dir / f"{result.experiment}.json").write_text(to_json(meta))
 
@@ -93,34 +107,136 @@ def load_result(folder: Path, experiment: str) -> Result | None:
                   float(info.get("sim_s") or 0.0))
 
 
+def _load_renameat2() -> Any:
+    """glibc's ``renameat2`` (Linux 3.15+, glibc 2.28+), or None."""
+    try:
+        libc = ctypes.CDLL(None, use_errno=True)
+        fn = libc.renameat2
+    except (OSError, AttributeError, TypeError):
+        return None
+    fn.argtypes = [ctypes.c_int, ctypes.c_char_p, ctypes.c_int, ctypes.c_char_p, ctypes.c_uint]
+    fn.restype = ctypes.c_int
+    return fn
+
+
+_RENAMEAT2 = _load_renameat2() if sys.platform.startswith("linux") else None
+_AT_FDCWD = -100
+_RENAME_EXCHANGE = 2
+
+
+def exchange(a: Path, b: Path) -> bool:
+    """Swap two existing paths in one step (``renameat2(RENAME_EXCHANGE)``); False when the system or
+    the filesystem cannot (the caller then falls back to two renames)."""
+    if _RENAMEAT2 is None:
+        return False
+    if _RENAMEAT2(_AT_FDCWD, os.fsencode(a), _AT_FDCWD, os.fsencode(b), _RENAME_EXCHANGE) == 0:
+        return True
+    err = ctypes.get_errno()
+    if err in (errno.ENOSYS, errno.EINVAL, errno.ENOTSUP, errno.EOPNOTSUPP):
+        return False
+    raise OSError(err, os.strerror(err), str(b))
+
+
+class FileLock:
+    """An exclusive ``fcntl.flock`` on a lock file, held between ``acquire`` and ``release`` (blocking).
+
+    The lock file is never removed (removing it would let two processes lock two different files). The
+    kernel releases the lock when its holder dies, so a killed run never leaves it held. Without fcntl
+    (not POSIX) the lock is a no-op.
+    """
+
+    def __init__(self, path: Path) -> None:
+        self.path = Path(path)
+        self._fd: int | None = None
+
+    def acquire(self) -> "FileLock":
+        """Wait for the lock and take it."""
+        if fcntl is None:
+            return self
+        try:
+            fd = os.open(self.path, os.O_RDWR | os.O_CREAT, 0o666)
+        except PermissionError:  # someone else's lock file: a read-only descriptor can lock too
+            fd = os.open(self.path, os.O_RDONLY)
+        try:
+            fcntl.flock(fd, fcntl.LOCK_EX)
+        except BaseException:
+            os.close(fd)
+            raise
+        self._fd = fd
+        return self
+
+    def release(self) -> None:
+        """Let the next waiter in."""
+        if self._fd is not None:
+            fd, self._fd = self._fd, None
+            os.close(fd)  # closing the descriptor releases the flock
+
+    def __enter__(self) -> "FileLock":
+        return self.acquire()
+
+    def __exit__(self, *exc: Any) -> None:
+        self.release()
+
+
 class AtomicFolder:
     """Write a folder's new content beside it, then swap it in (``with AtomicFolder(path) as tmp:``).
 
     ``keep=True`` starts the temporary folder as a copy of the current content (for partial updates).
     On an exception the temporary folder is removed and the old content stays.
+
+    Writers of one target serialize on ``.<name>.lock`` beside it, held from before the copy of the
+    current content to the end of the swap, so two partial runs into one folder both land (the second
+    starts from the first's result). Temporary folders left by a killed writer (``.<name>.new-*``,
+    ``.<name>.old-*``) are removed by the next writer, under the lock (so none belongs to a live writer).
+    On Linux the swap is one ``renameat2(RENAME_EXCHANGE)``: the target is never missing.
     """
 
     def __init__(self, target: Path, keep: bool = False) -> None:
         self.target = Path(target)
         self.keep = keep
         self.tmp: Path | None = None
+        self._lock = FileLock(self.target.parent / f".{self.target.name}.lock")
+
+    def _strays(self) -> list[Path]:
+        prefixes = (f".{self.target.name}.new-", f".{self.target.name}.old-")
+        return [p for p in self.target.parent.iterdir() if p.name.startswith(prefixes)]
 
     def __enter__(self) -> Path:
         self.target.parent.mkdir(parents=True, exist_ok=True)
-        self.tmp = Path(tempfile.mkdtemp(prefix=f".{self.target.name}.new-", dir=self.target.parent))
-        if self.keep and self.target.is_dir():
-            shutil.copytree(self.target, self.tmp, dirs_exist_ok=True)
+        self._lock.acquire()
+        try:
+            for stray in self._strays():
+                shutil.rmtree(stray, ignore_errors=True)
+            # os.mkdir, not mkdtemp: the folder gets the umask's permissions (mkdtemp's are 0700)
+            self.tmp = self.target.parent / f".{self.target.name}.new-{os.getpid()}-{secrets.token_hex(4)}"
+            os.mkdir(self.tmp)
+            if self.keep and self.target.is_dir():
+                shutil.copytree(self.target, self.tmp, dirs_exist_ok=True)
+        except BaseException:
+            if self.tmp is not None:
+                shutil.rmtree(self.tmp, ignore_errors=True)
+            self._lock.release()
+            raise
         return self.tmp
 
     def __exit__(self, exc_type: Any, exc: Any, tb: Any) -> None:
         assert self.tmp is not None
-        if exc_type is not None:
+        try:
+            if exc_type is None:
+                self._swap()
+        finally:
+            # after an exception: the new content; after an exchange: the old one
             shutil.rmtree(self.tmp, ignore_errors=True)
+            self._lock.release()
+
+    def _swap(self) -> None:
+        assert self.tmp is not None
+        if not os.path.lexists(self.target):
+            os.rename(self.tmp, self.target)
             return
-        old = None
-        if self.target.exists():
-            old = Path(tempfile.mkdtemp(prefix=f".{self.target.name}.old-", dir=self.target.parent))
-            os.replace(self.target, old / self.target.name)
-        os.replace(self.tmp, self.target)
-        if old is not None:
-            shutil.rmtree(old, ignore_errors=True)
+        if exchange(self.tmp, self.target):
+            return
+        old = self.target.parent / f".{self.target.name}.old-{os.getpid()}-{secrets.token_hex(4)}"
+        os.rename(self.target, old)
+        os.rename(self.tmp, self.target)
+        shutil.rmtree(old, ignore_errors=True)

@@ -54,14 +54,14 @@ def test_misses_say_what_changed(tmp_path: Path) -> None:
 
 
 def test_corrupt_entry_is_ignored_and_rebuilt(tmp_path: Path) -> None:
-    """An unreadable entry is a miss; storing again repairs it."""
+    """An altered entry is a miss that says so; storing again repairs it."""
     cache = ResultCache(tmp_path)
     key = CacheKey.of("fig3", CONFIG, VERSIONS, code="c1")
     cache.put("p/fig3", key, result())
     entry = tmp_path / key.value[:2] / key.value
     (entry / "data" / "result.json").write_text("{not json")
     miss = cache.get("p/fig3", key)
-    assert miss.result is None and "unreadable" in miss.reason
+    assert miss.result is None and miss.reason.startswith("cache entry corrupt")
     cache.put("p/fig3", key, result())
     assert cache.get("p/fig3", key).result is not None
 

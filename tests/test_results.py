@@ -27,8 +27,9 @@ def sample_result(status: str = "ok") -> Result:
 
 
 def leftovers(parent: Path, name: str) -> list[str]:
-    """Hidden temporary folders of AtomicFolder beside ``name``."""
-    return sorted(p.name for p in parent.iterdir() if p.name.startswith(f".{name}."))
+    """Hidden temporary folders of AtomicFolder beside ``name`` (its lock file stays, by design)."""
+    return sorted(p.name for p in parent.iterdir()
+                  if p.name.startswith(f".{name}.") and p.name != f".{name}.lock")
 
 
 # --------------------------------------------------------------------------------------------------
@@ -175,7 +176,7 @@ def test_atomic_exception_keeps_old(tmp_path: Path, keep: bool) -> None:
     assert sorted(p.name for p in target.iterdir()) == ["a.txt", "sub"]
     assert (target / "a.txt").read_text() == "old a"
     assert (target / "sub" / "b.txt").read_text() == "old b"
-    assert sorted(p.name for p in tmp_path.iterdir()) == ["run"]
+    assert sorted(p.name for p in tmp_path.iterdir()) == [".run.lock", "run"]
 
 
 def test_atomic_exception_without_old_leaves_nothing(tmp_path: Path) -> None:
@@ -185,7 +186,7 @@ def test_atomic_exception_without_old_leaves_nothing(tmp_path: Path) -> None:
         with AtomicFolder(target) as tmp:
             (tmp / "x").write_text("x")
             raise ValueError("stop")
-    assert list(tmp_path.iterdir()) == []
+    assert [p.name for p in tmp_path.iterdir()] == [".run.lock"]
 
 
 def test_atomic_keep_starts_from_copy(tmp_path: Path) -> None:

@@ -68,7 +68,10 @@ def periodic_reference_table(model: Any, trajectory: Any, solver: str = "nonline
 
 def _gain(name: str, values: Any, size: int) -> np.ndarray:
     """A gain given as a list of diagonal entries, or a full square matrix."""
-    g = np.array(values, dtype=float)
+    try:
+        g = np.array(values, dtype=float)
+    except (TypeError, ValueError):
+        raise ValueError(f"controller.{name} must be numbers, got {values!r}") from None
     if g.ndim == 1:
         if g.shape != (size,):
             raise ValueError(f"controller.{name} needs {size} diagonal entries or a {size}x{size} "

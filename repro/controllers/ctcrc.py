@@ -152,7 +152,10 @@ class Jet:
 
 def _positive_vector(name: str, values: Any, size: int, allow_zero: bool = False) -> np.ndarray:
     """A diagonal gain: a scalar (repeated) or ``size`` entries, finite and > 0 (>= 0)."""
-    v = np.atleast_1d(np.array(values, dtype=float)).reshape(-1)
+    try:
+        v = np.atleast_1d(np.array(values, dtype=float)).reshape(-1)
+    except (TypeError, ValueError):
+        raise ValueError(f"controller.{name} must be numbers, got {values!r}") from None
     if v.size == 1:
         v = np.repeat(v, size)
     if v.shape != (size,):
