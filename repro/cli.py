@@ -8,23 +8,28 @@
 
 from __future__ import annotations
 
+import os
 import shlex
 import sys
 import time
 from pathlib import Path
 
 import hydra
+import yaml
 from hydra import compose
 from hydra.core.hydra_config import HydraConfig
+from hydra.errors import HydraException
 from hydra.types import RunMode
 from omegaconf import DictConfig, open_dict
+from omegaconf.errors import OmegaConfBaseException
 
 from repro import report
 from repro.config.schema import register
 from repro.cache import ResultCache
-from repro.errors import UserError
+from repro.errors import EXIT_BAD_INPUT, EXIT_INTERNAL, EXIT_INTERRUPTED, EXIT_OK, UserError, describe
+from repro.preflight import check_overrides, check_writable, hydra_message, overrides_of
 from repro.runner import plan, run_cached
-from repro.sweep import RESULTS_POINTER
+from repro.sweep import RESULTS_POINTER, write_job_status
 
 CONF_DIR = Path(__file__).resolve().parents[1] / "conf"
 
@@ -115,30 +120,123 @@ def run(cfg: DictConfig) -> int:
                                   else job_dir / "results")
         job_dir.mkdir(parents=True, exist_ok=True)
         (job_dir / RESULTS_POINTER).write_text(str(Path(str(cfg.results_dir)).resolve()) + "\n")
+    check_writable(cfg)  # a folder that cannot be written is bad input, found before any work
     if cfg.paper.key == "all":
         return run_all(cfg, task)
     return run_paper(cfg, task).exit_code
 
 
-@hydra.main(version_base=None, config_path=str(CONF_DIR), config_name="config")
-def _hydra_main(cfg: DictConfig) -> int:
+def _clear_progress_line() -> None:
+    if sys.stderr.isatty():
+        print("\r\033[K", end="", file=sys.stderr, flush=True)
+
+
+def _say_error(code: int, message: str) -> None:
+    """The one line that ends a failed run."""
+    _clear_progress_line()
+    prefix = "repro: " if code == EXIT_INTERNAL else "repro: error: "
+    print(prefix + message, file=sys.stderr, flush=True)
+
+
+def run_job(cfg: DictConfig) -> int:
+    """One job of a multirun: its exit status, recorded with its reason in ``<job>/status.json`` for the
+    gatherer. It never raises (but for Ctrl-C), so one bad job does not stop the sweep."""
+    job_dir = Path(HydraConfig.get().runtime.output_dir)
+    reason = ""
     try:
         code = run(cfg)
-    except UserError as exc:
-        print(f"repro: error: {exc}", file=sys.stderr)
-        sys.exit(2)
-    if HydraConfig.get().mode == RunMode.RUN:
-        sys.exit(code)
+    except Exception as exc:  # noqa: BLE001 - recorded as the job's row; the other jobs still run
+        code, reason = describe(exc)
+        _say_error(code, f"job {HydraConfig.get().job.num}: {reason}")
+    write_job_status(job_dir, code, reason)
     return code
 
 
+@hydra.main(version_base=None, config_path=str(CONF_DIR), config_name="config")
+def _hydra_main(cfg: DictConfig) -> int:
+    if HydraConfig.get().mode == RunMode.MULTIRUN:
+        return run_job(cfg)
+    try:
+        code = run(cfg)
+    except Exception as exc:  # noqa: BLE001 - one line and its exit status (a bug: traceback to a file)
+        code, message = describe(exc)
+        _say_error(code, message)
+    sys.exit(code)
+
+
+def usage() -> str:
+    """``repro --help``: usage, the papers, the common overrides, the exit codes, where to read more."""
+    rows = []
+    for key in papers():
+        try:
+            title = str((yaml.safe_load((CONF_DIR / "paper" / f"{key}.yaml").read_text()) or {})
+                        .get("paper", {}).get("title", ""))
+        except (OSError, yaml.YAMLError):
+            title = ""
+        rows.append(f"  {key:<20}{title[:70] + ('...' if len(title) > 70 else '')}")
+    return "\n".join([
+        "usage: repro [-m] [paper=<key>] [experiment=<id>] [<key>=<value> ...] [--cfg job] [--hydra-help]",
+        "",
+        "Reproduce a paper: run its experiments, draw its figures and check its claims against the paper;",
+        "writes results/<key>/ (REPORT.md, figures/, metrics.json, data/, config/).",
+        "",
+        "papers (paper=<key>, default veldpaus1996; paper=all runs every one and writes results/README.md):",
+        *rows,
+        "",
+        "common overrides:",
+        "  experiment=<id>               one experiment and the figures that use it",
+        "  model.k=1.0 integrator=rk4    any config value or group option (--cfg job shows them all)",
+        "  sim.duration=<s>              a shorter or longer simulation",
+        "  results_dir=<dir>             where results/<key>/ is written (default results)",
+        "  cache=false, cache_dir=<dir>  recompute everything; move the Result cache (.repro-cache)",
+        "  -m model.k=0.2,1,5            a sweep (Hydra multirun): sweep.csv and sweep.png per sweep",
+        "  -m hydra/launcher=joblib      ... run its jobs in parallel (submitit_local, slurm: clusters)",
+        "",
+        "exit status:",
+        "  0    every experiment ran as expected and every claim holds",
+        "  1    the run completed; some claim differs from the paper (each, and why, in the report)",
+        "  2    bad input: a config error, an unknown key or value, a folder that cannot be written",
+        "  3    an experiment diverged or failed unexpectedly, or a figure could not be drawn",
+        "  4    an internal error (a bug): one line, and the file where the traceback was saved",
+        "  130  interrupted (Ctrl-C)",
+        "  a sweep exits with the status of its worst job.",
+        "",
+        f"more: {CONF_DIR.parent / 'README.md'} (Use, A sweep, A cluster); --hydra-help for Hydra's help.",
+    ])
+
+
+#: Hydra flags after which the command line is not a run to check first
+_NOT_A_RUN = ("hydra_help", "shell_completion", "info", "config_path", "config_name", "config_dir",
+              "experimental_rerun")
+
+
 def main() -> None:
-    """Console entry point."""
+    """Console entry point: every outcome is an exit status of repro.errors and at most one line."""
     if not CONF_DIR.is_dir():
         sys.exit(f"repro: error: no config folder at {CONF_DIR}; install the repository in editable "
                  "mode (pip install -e .)")
-    register()
-    _hydra_main()
+    try:
+        overrides, flags = overrides_of(sys.argv[1:])
+        if flags.get("help"):
+            print(usage())
+            sys.exit(EXIT_OK)
+        register()
+        if not any(flags.get(f) for f in _NOT_A_RUN):
+            check_overrides(CONF_DIR, overrides, bool(flags.get("multirun")))
+        # Hydra then raises instead of printing its own report and exiting 1; the cases are mapped below
+        os.environ["HYDRA_FULL_ERROR"] = "1"
+        _hydra_main()
+    except KeyboardInterrupt:
+        _clear_progress_line()
+        print("repro: interrupted", file=sys.stderr, flush=True)
+        sys.exit(EXIT_INTERRUPTED)
+    except (HydraException, OmegaConfBaseException) as exc:
+        _say_error(EXIT_BAD_INPUT, hydra_message(exc))
+        sys.exit(EXIT_BAD_INPUT)
+    except Exception as exc:  # noqa: BLE001 - one line and its exit status (a bug: traceback to a file)
+        code, message = describe(exc)
+        _say_error(code, message)
+        sys.exit(code)
 
 
 if __name__ == "__main__":

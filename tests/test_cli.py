@@ -75,7 +75,7 @@ def test_multirun_sweep(tmp_path: Path) -> None:
     """A Hydra multirun over the stiffness runs one job per value, each with its own results."""
     out = repro("-m", "experiment=fig3", "model.k=0.2,5", "sim.duration=0.3",
                 f"hydra.sweep.dir={tmp_path}", f"cache_dir={tmp_path}/cache")
-    assert out.returncode == 0, out.stderr
+    assert out.returncode in (0, 1), out.stderr  # 1: a claim failed on this short horizon, as a single run
     for job in ("0", "1"):
         metrics = json.loads((tmp_path / job / "results" / "veldpaus1996" / "metrics.json").read_text())
         assert metrics["experiments"]["fig3"]["status"] == "ok"
