@@ -114,12 +114,12 @@ def jobs_to_check(overrides: list[str], multirun: bool) -> list[list[str]]:
         return jobs
     columns = list(zip(*jobs))
     first = list(jobs[0])
-    checks, seen = [], set()
+    checks: list[list[str]] = []
     for i, column in enumerate(columns):
-        for value in column:
-            if (i, value) not in seen:
-                seen.add((i, value))
-                checks.append(first[:i] + [value] + first[i + 1:])
+        for value in dict.fromkeys(column):
+            job = first[:i] + [value] + first[i + 1:]
+            if job not in checks:
+                checks.append(job)
     return checks
 
 
