@@ -138,6 +138,14 @@ def _say_error(code: int, message: str) -> None:
     print(prefix + message, file=sys.stderr, flush=True)
 
 
+def _outcome(exc: Exception) -> tuple[int, str]:
+    """The exit status and one line for an exception that ended a run: a config that does not compose
+    (``paper=all`` with an override one paper lacks) is bad input; see ``repro.errors.describe``."""
+    if isinstance(exc, HydraException):
+        return EXIT_BAD_INPUT, hydra_message(exc)
+    return describe(exc)
+
+
 def run_job(cfg: DictConfig) -> int:
     """One job of a multirun: its exit status, recorded with its reason in ``<job>/status.json`` for the
     gatherer. It never raises (but for Ctrl-C), so one bad job does not stop the sweep."""
@@ -146,7 +154,7 @@ def run_job(cfg: DictConfig) -> int:
     try:
         code = run(cfg)
     except Exception as exc:  # noqa: BLE001 - recorded as the job's row; the other jobs still run
-        code, reason = describe(exc)
+        code, reason = _outcome(exc)
         _say_error(code, f"job {HydraConfig.get().job.num}: {reason}")
     write_job_status(job_dir, code, reason)
     return code
@@ -159,7 +167,7 @@ def _hydra_main(cfg: DictConfig) -> int:
     try:
         code = run(cfg)
     except Exception as exc:  # noqa: BLE001 - one line and its exit status (a bug: traceback to a file)
-        code, message = describe(exc)
+        code, message = _outcome(exc)
         _say_error(code, message)
     sys.exit(code)
 

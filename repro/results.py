@@ -159,6 +159,14 @@ class FileLock:
             fd = os.open(self.path, os.O_RDONLY)
         try:
             fcntl.flock(fd, fcntl.LOCK_EX)
+        except OSError as exc:
+            os.close(fd)
+            if exc.errno not in (errno.ENOLCK, errno.EOPNOTSUPP, errno.ENOTSUP, errno.EINVAL):
+                raise
+            # a filesystem without locks (some network mounts): go on unlocked rather than lose the run
+            print(f"[repro] warning: cannot lock {self.path} ({exc.strerror}); writers are not "
+                  "serialized", file=sys.stderr)
+            return self
         except BaseException:
             os.close(fd)
             raise
