@@ -228,12 +228,18 @@ def main() -> None:
         if flags.get("help"):
             print(usage())
             sys.exit(EXIT_OK)
+        modes = [f"--{m}" for m in ("run", "multirun", "cfg", "info", "shell_completion") if flags.get(m)]
+        if len(modes) > 1:
+            raise UserError(f"{' and '.join(modes)} cannot be given together: choose one")
         register()
         if not any(flags.get(f) for f in _NOT_A_RUN):
             check_overrides(CONF_DIR, overrides, bool(flags.get("multirun")))
         # Hydra then raises instead of printing its own report and exiting 1; the cases are mapped below
         os.environ["HYDRA_FULL_ERROR"] = "1"
         _hydra_main()
+    except BrokenPipeError:  # stdout closed early (repro --cfg job | head): quietly, as a shell would
+        os.dup2(os.open(os.devnull, os.O_WRONLY), sys.stdout.fileno())
+        sys.exit(128 + 13)
     except KeyboardInterrupt:
         _clear_progress_line()
         print("repro: interrupted", file=sys.stderr, flush=True)
