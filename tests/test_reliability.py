@@ -162,7 +162,7 @@ def test_concurrent_writers_of_one_key(tmp_path: Path) -> None:
     assert [p.name for p in entry.parent.iterdir()] == [key.value]
 
 
-def test_existing_valid_entry_is_success(tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> None:
+def test_existing_valid_entry_is_success(tmp_path: Path) -> None:
     """A writer that finds the entry already stored (rename: ENOTEMPTY) keeps it and succeeds."""
     cache, key, entry = stored(tmp_path)
     before = (entry / cache_mod.MANIFEST).stat().st_ino
@@ -530,10 +530,10 @@ def test_describe() -> None:
 
 
 def test_ctrl_c_exits_130_with_one_line(tmp_path: Path) -> None:
-    """SIGINT during a simulation: exit 130, one line, no traceback; the previous results untouched."""
+    """SIGINT during a simulation: exit 130, one line, no traceback, nothing written."""
     proc = subprocess.Popen([sys.executable, "-m", "repro.cli", "experiment=fig8", "cache=false",
-                             f"results_dir={tmp_path}"], cwd=ROOT, env=env(), stderr=subprocess.PIPE,
-                            stdout=subprocess.PIPE, text=True)
+                             "sim.duration=200", f"results_dir={tmp_path}"], cwd=ROOT, env=env(),
+                            stderr=subprocess.PIPE, stdout=subprocess.PIPE, text=True)
     assert "experiment(s)" in proc.stderr.readline()  # type: ignore[union-attr]
     time.sleep(0.3)
     proc.send_signal(signal.SIGINT)
