@@ -33,17 +33,18 @@ def test_launcher_runs_and_gathers(tmp_path: Path, launcher: list[str]) -> None:
     pytest.importorskip("hydra_plugins." + ("hydra_joblib_launcher" if "joblib" in launcher[0]
                                             else "hydra_submitit_launcher"))
     out = sweep(tmp_path, *launcher)
-    assert out.returncode == 0, out.stderr[-2000:]
+    assert out.returncode in (0, 1), out.stderr[-2000:]  # 1: a claim failed on this short horizon
     rows = gathered(tmp_path)
     assert len(rows) == 3 and all(r.endswith(",ok") or "claims failed" in r for r in rows[1:])
 
 
 def test_failed_job_does_not_stop_the_others(tmp_path: Path) -> None:
-    """A job that diverges is listed with its reason, the others run, the sweep exits non-zero."""
+    """A job that diverges is listed with its reason, the others run, the sweep exits 3 (as a single
+    run whose experiment diverged)."""
     out = subprocess.run([sys.executable, "-m", "repro.cli", "-m", "experiment=fig3",
                           "model.k=0.46,4600", "sim.duration=2", f"hydra.sweep.dir={tmp_path}",
                           "cache=false"], cwd=ROOT, capture_output=True, text=True, timeout=600)
-    assert out.returncode == 1
+    assert out.returncode == 3, out.stderr[-2000:]
     assert "job 1 experiment not ok: fig3 diverged" in out.stderr
     rows = gathered(tmp_path)
     assert len(rows) == 3 and ",ok," in rows[1] + "," and "diverged" in rows[2]
@@ -55,7 +56,7 @@ def test_sweep_with_a_results_dir_keeps_each_job(tmp_path: Path) -> None:
                           "sim.duration=0.3", f"hydra.sweep.dir={tmp_path}/sweep",
                           f"results_dir={tmp_path}/res", f"cache_dir={tmp_path}/cache"],
                          cwd=ROOT, capture_output=True, text=True, timeout=600)
-    assert out.returncode == 0, out.stderr[-2000:]
+    assert out.returncode in (0, 1), out.stderr[-2000:]  # 1: a claim failed on this short horizon
     for job in ("0", "1"):
         assert (tmp_path / "res" / job / "veldpaus1996" / "metrics.json").exists()
     rows = gathered(tmp_path / "sweep")
