@@ -469,6 +469,31 @@ def test_config_errors_exit_2_naming_the_key(refused: dict[str, subprocess.Compl
     assert "Traceback" not in out.stderr and out.stdout == ""
 
 
+@pytest.mark.parametrize("paper, override, key", [
+    ("tenbult1993", "model.p1=abc", "model.p1"),
+    ("tenbult1993", "controller.p0=abc", "controller.p0"),
+    ("raouf2013", "model.EI=abc", "model.EI"),
+    ("raouf2013", "trajectory.vertices=[a,b]", "trajectory.vertices"),
+    ("fat2010", "controller.D0=abc", "controller.D0"),
+])
+def test_non_numbers_in_untyped_keys_are_named(paper: str, override: str, key: str) -> None:
+    """Keys the schema cannot type (lists or numbers) are checked when built, naming the key (they said
+    'could not convert string to float' only)."""
+    from hydra import compose, initialize_config_dir
+
+    from repro.cli import CONF_DIR
+    from repro.config.schema import register
+    from repro.runner import plan
+
+    register()
+    with initialize_config_dir(str(CONF_DIR), version_base=None):
+        cfg = compose(config_name="config", overrides=[f"paper={paper}", override])
+        first = next(iter(cfg.paper.experiments))
+        cfg = compose(config_name="config", overrides=[f"paper={paper}", f"experiment={first}", override])
+        with pytest.raises(UserError, match=key.replace(".", r"\.")):
+            plan(cfg, [override])
+
+
 def test_hydra_messages_list_what_exists() -> None:
     """The one line lists the keys of the node or the options of the group."""
     from hydra import compose, initialize_config_dir

@@ -259,7 +259,10 @@ class AdaptiveCTCRC:
         object.__setattr__(self, "_kr", _positive_vector("K_r", self.K_r, 3))
         object.__setattr__(self, "_gam", _positive_vector("Gamma", self.Gamma, 4,
                                                           allow_zero=self.adaptation == "none"))
-        p0 = np.array(self.p0, dtype=float).reshape(-1)
+        try:
+            p0 = np.array(self.p0, dtype=float).reshape(-1)
+        except (TypeError, ValueError):
+            raise ValueError(f"controller.p0 must be numbers, got {self.p0!r}") from None
         if p0.shape != (4,) or not np.all(np.isfinite(p0)):
             raise ValueError(f"controller.p0 needs 4 finite entries [p1, p2, p3, p4], got {p0.tolist()}")
         object.__setattr__(self, "_p0", p0)

@@ -123,7 +123,10 @@ class FATAdaptive:
                                           for nm in _NAMES})
         positive("sigma", self.sigma, allow_zero=True)
         qm = positive("q_m", self.q_m)
-        d0 = np.array(self.D0, dtype=float)
+        try:
+            d0 = np.array(self.D0, dtype=float)
+        except (TypeError, ValueError):
+            raise ValueError(f"controller.D0 must be numbers, got {self.D0!r}") from None
         if d0.shape != (2,) or not np.all(np.isfinite(d0)) or np.any(d0 < 0):
             raise ValueError(f"controller.D0 needs 2 finite entries >= 0, got {self.D0!r}")
         if self.reference_model not in ("reduced", "full"):

@@ -13,6 +13,8 @@ the first kind, which makes the skew-symmetry hold by construction.
 
 from __future__ import annotations
 
+from typing import Any
+
 import numpy as np
 
 
@@ -79,8 +81,17 @@ class MechanicalModel:
         raise NotImplementedError
 
 
-def require_positive(name: str, value: float, *, allow_zero: bool = False) -> None:
-    """Raise ``ValueError`` naming the parameter when a physical value is meaningless."""
+def as_number(name: str, value: Any) -> float:
+    """``float(value)``; a ValueError naming the parameter when it is not a number."""
+    try:
+        return float(value)
+    except (TypeError, ValueError):
+        raise ValueError(f"{name} must be a number, got {value!r}") from None
+
+
+def require_positive(name: str, value: Any, *, allow_zero: bool = False) -> None:
+    """Raise ``ValueError`` naming the parameter when a physical value is meaningless (or no number)."""
+    value = as_number(name, value)
     if not np.isfinite(value) or value < 0 or (value == 0 and not allow_zero):
         bound = ">= 0" if allow_zero else "> 0"
         raise ValueError(f"{name} must be finite and {bound}, got {value!r}")

@@ -66,13 +66,13 @@ class RTRobot(MechanicalModel):
     output_names = ("x", "y")  # names of the entries of output(q)
 
     def __post_init__(self) -> None:
-        require_positive("model.p1", float(self.p1))
-        require_positive("model.p2", float(self.p2), allow_zero=True)
-        require_positive("model.p3", float(self.p3))
-        require_positive("model.p4", float(self.p4))
+        require_positive("model.p1", self.p1)
+        require_positive("model.p2", self.p2, allow_zero=True)
+        require_positive("model.p3", self.p3)
+        require_positive("model.p4", self.p4)
         for name in ("b_s", "b_e", "b_u", "k"):
-            require_positive(f"model.{name}", float(getattr(self, name)), allow_zero=True)
-        require_positive("model.l", float(self.l))
+            require_positive(f"model.{name}", getattr(self, name), allow_zero=True)
+        require_positive("model.l", self.l)
         # M_ee = p1 q_s^2 - 2 p2 q_s + p3 > 0 for every q_s  <=>  p1 > 0 and p1 p3 - p2^2 > 0.
         if not float(self.p1) * float(self.p3) - float(self.p2) ** 2 > 0:
             raise ValueError(

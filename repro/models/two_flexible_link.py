@@ -42,7 +42,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from repro.models.base import MechanicalModel, require_positive
+from repro.models.base import MechanicalModel, as_number, require_positive
 from repro.models.beam_modes import BeamMode, first_clamped_mass_mode
 
 _H = np.array([[1.0, 0.0], [0.0, 1.0], [0.0, 0.0], [0.0, 0.0]])
@@ -83,16 +83,17 @@ class TwoFlexibleLink(MechanicalModel):
 
     def __post_init__(self) -> None:
         if np.ndim(self.EI) == 0:  # one rigidity for both links (``model.EI=5`` on the command line)
-            object.__setattr__(self, "EI", (float(self.EI), float(self.EI)))  # type: ignore[arg-type]
+            ei = as_number("model.EI", self.EI)
+            object.__setattr__(self, "EI", (ei, ei))  # type: ignore[arg-type]
         for name in ("J_h", "L", "rho", "EI", "m_link", "zeta"):
             values = tuple(getattr(self, name))
             if len(values) != 2:
                 raise ValueError(f"model.{name} must have 2 entries (one per link), got {list(values)}")
             for i, v in enumerate(values):
-                require_positive(f"model.{name}[{i}]", float(v), allow_zero=(name == "zeta"))
+                require_positive(f"model.{name}[{i}]", v, allow_zero=(name == "zeta"))
             object.__setattr__(self, name, tuple(float(v) for v in values))
         for name in ("m_h2", "m_p", "J_p"):
-            require_positive(f"model.{name}", float(getattr(self, name)), allow_zero=True)
+            require_positive(f"model.{name}", getattr(self, name), allow_zero=True)
             object.__setattr__(self, name, float(getattr(self, name)))
         for i in range(2):
             if not np.isclose(self.m_link[i], self.rho[i] * self.L[i], rtol=1e-9, atol=0.0):

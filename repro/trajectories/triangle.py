@@ -41,7 +41,11 @@ class Triangle:
 
     def __post_init__(self) -> None:
         require_positive("trajectory.period", float(self.period))
-        verts = tuple(tuple(float(c) for c in v) for v in self.vertices)
+        try:
+            verts = tuple(tuple(float(c) for c in v) for v in self.vertices)
+        except (TypeError, ValueError):
+            raise ValueError(f"trajectory.vertices must be points [x, y] of numbers, got "
+                             f"{self.vertices!r}") from None
         if len(verts) < 3 or any(len(v) != 2 for v in verts):
             raise ValueError(f"trajectory.vertices needs at least 3 points [x, y], got {self.vertices!r}")
         if not np.all(np.isfinite(np.array(verts))):
