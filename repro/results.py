@@ -186,6 +186,17 @@ class FileLock:
         self.release()
 
 
+def _remove(path: Path) -> None:
+    """Remove a folder tree, or a file or link, quietly (what is left is removed by the next writer)."""
+    if os.path.isdir(path) and not os.path.islink(path):
+        shutil.rmtree(path, ignore_errors=True)
+    else:
+        try:
+            os.unlink(path)
+        except OSError:
+            pass
+
+
 class AtomicFolder:
     """Write a folder's new content beside it, then swap it in (``with AtomicFolder(path) as tmp:``).
 
@@ -214,7 +225,7 @@ class AtomicFolder:
         self._lock.acquire()
         try:
             for stray in self._strays():
-                shutil.rmtree(stray, ignore_errors=True)
+                _remove(stray)
             # os.mkdir, not mkdtemp: the folder gets the umask's permissions (mkdtemp's are 0700)
             self.tmp = self.target.parent / f".{self.target.name}.new-{os.getpid()}-{secrets.token_hex(4)}"
             os.mkdir(self.tmp)
@@ -222,7 +233,7 @@ class AtomicFolder:
                 shutil.copytree(self.target, self.tmp, dirs_exist_ok=True)
         except BaseException:
             if self.tmp is not None:
-                shutil.rmtree(self.tmp, ignore_errors=True)
+                _remove(self.tmp)
             self._lock.release()
             raise
         return self.tmp
@@ -234,7 +245,8 @@ class AtomicFolder:
                 self._swap()
         finally:
             # after an exception: the new content; after an exchange: the old one
-            shutil.rmtree(self.tmp, ignore_errors=True)
+            if os.path.lexists(self.tmp):
+                _remove(self.tmp)
             self._lock.release()
 
     def _swap(self) -> None:
@@ -247,4 +259,4 @@ class AtomicFolder:
         old = self.target.parent / f".{self.target.name}.old-{os.getpid()}-{secrets.token_hex(4)}"
         os.rename(self.target, old)
         os.rename(self.tmp, self.target)
-        shutil.rmtree(old, ignore_errors=True)
+        _remove(old)
