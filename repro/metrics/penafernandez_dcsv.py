@@ -22,3 +22,60 @@ def scalar_ratio(results: Mapping[str, Result], numerator: str, denominator: str
 def scalar_scaled(results: Mapping[str, Result], experiment: str, name: str, scale: float = 1.0) -> float:
     """``scale * scalars[name]`` of one experiment."""
     return scale * float(need(results, experiment).scalars[name])
+
+
+def printed_constraint_violation(model: object, q: "np.ndarray", qd: "np.ndarray") -> float:
+    """||A^T(q) q'||_inf with A(q) as printed in sec. II (item ii) and fig. 6, evaluated literally in
+    double precision: ``S_b = J_b^-1`` (body Jacobian of the UR5's six link angles) and
+    ``A = (I - S_b (S_b^T S_b)^-1 S_b^T) S_b (S_b^T S_b)^-1``, ``q'`` the six link rates [rad/s].
+
+    For an invertible ``J_b`` the projector is exactly zero, so the value is the rounding error of that
+    product (it grows with cond(J_b)); NaN where ``J_b`` is singular to working precision (q = 0).
+    """
+    import numpy as np
+
+    from repro.controllers.aux02 import body_jacobian
+
+    J = body_jacobian(model, np.asarray(q, dtype=float))
+    try:
+        S = np.linalg.inv(J)
+        G = np.linalg.inv(S.T @ S)
+    except np.linalg.LinAlgError:
+        return float("nan")
+    A = (np.eye(6) - S @ G @ S.T) @ S @ G
+    return float(np.max(np.abs(A.T @ np.asarray(qd, dtype=float)[:6])))
+
+
+def _printed_violation_series(res: Result) -> "np.ndarray":
+    import numpy as np
+
+    from repro.models.ur5_flexible import UR5Flexible
+
+    model = UR5Flexible()  # the kinematics (DH) only: K, C and J_m do not enter J_b
+    d = res.data
+    q = d[[f"q{i}" for i in range(1, 8)]].to_numpy(dtype=float)
+    qd = d[[f"qd{i}" for i in range(1, 7)]].to_numpy(dtype=float)
+    return np.array([printed_constraint_violation(model, a, b) for a, b in zip(q, qd)])
+
+
+@metric("printed_violation_max")
+def printed_violation_max(results: Mapping[str, Result], experiment: str) -> float:
+    """Largest finite ||A^T(q) q'||_inf over the run with the printed A(q) evaluated literally (fig. 6,
+    sec. II item ii; :func:`printed_constraint_violation`): the samples where J_b is singular to working
+    precision (the start q = 0) are left out."""
+    import numpy as np
+
+    v = _printed_violation_series(need(results, experiment))
+    v = v[np.isfinite(v)]
+    if v.size == 0:
+        raise ValueError(f"{experiment!r}: J_b singular at every sample")
+    return float(v.max())
+
+
+@metric("printed_violation_ratio")
+def printed_violation_ratio(results: Mapping[str, Result], numerator: str, denominator: str) -> float:
+    """:func:`printed_violation_max` of one run over that of another (fig. 6a over fig. 6b)."""
+    den = printed_violation_max(results, denominator)
+    if den == 0.0:
+        raise ValueError(f"printed violation of {denominator!r} is zero")
+    return printed_violation_max(results, numerator) / den

@@ -25,3 +25,43 @@ def test_zero_denominator_and_missing_run() -> None:
         scalar_ratio({"a": _res("a", 1.0), "b": _res("b", 0.0)}, "a", "b", "error_rms")
     with pytest.raises(MissingResult):
         scalar_ratio({"a": _res("a", 1.0), "b": _res("b", 1.0, "diverged")}, "a", "b", "error_rms")
+
+
+def _run(name: str, qs: list[list[float]], qds: list[list[float]]) -> Result:
+    cols: dict[str, list[float]] = {"t": [0.01 * k for k in range(len(qs))]}
+    for i in range(7):
+        cols[f"q{i + 1}"] = [q[i] for q in qs]
+        cols[f"qd{i + 1}"] = [qd[i] for qd in qds]
+    return Result(name, pd.DataFrame(cols), {}, "ok")
+
+
+def test_printed_formula_is_zero_up_to_rounding() -> None:
+    """The printed A(q) is a projector onto the complement of range(S_b) applied to S_b: zero for an
+    invertible J_b, so in floating point only rounding is left (far below the rates); NaN at q = 0."""
+    import numpy as np
+
+    from repro.metrics.penafernandez_dcsv import printed_constraint_violation
+    from repro.models.ur5_flexible import UR5Flexible
+
+    model = UR5Flexible()
+    q = np.array([0.3, -0.8, 1.2, -0.5, 0.9, 0.4, 0.3])  # cond(J_b) moderate
+    qd = np.array([0.5, -0.2, 0.7, 0.1, -0.3, 0.2, 0.5])
+    assert printed_constraint_violation(model, q, qd) < 1e-12
+    assert np.isnan(printed_constraint_violation(model, np.zeros(7), qd))  # J_b singular at q = 0
+
+
+def test_printed_violation_max_skips_singular_samples_and_ratio() -> None:
+    from repro.metrics.penafernandez_dcsv import printed_violation_max, printed_violation_ratio
+
+    regular = [0.3, -0.8, 1.2, -0.5, 0.9, 0.4, 0.3]
+    rates = [0.5, -0.2, 0.7, 0.1, -0.3, 0.2, 0.5]
+    a = _run("a", [[0.0] * 7, regular], [rates, rates])
+    value = printed_violation_max({"a": a}, "a")
+    assert 0.0 <= value < 1e-12
+    with pytest.raises(ValueError, match="singular"):
+        printed_violation_max({"b": _run("b", [[0.0] * 7], [rates])}, "b")
+    near = [0.3, -0.8, 1e-6, -0.5, 0.9, 0.4, 0.3]  # elbow almost stretched: cond(J_b) ~ 1e6
+    c = _run("c", [near], [rates])
+    near_value = printed_violation_max({"c": c}, "c")
+    assert near_value > 1e3 * max(value, 1e-300)  # the rounding grows with cond(J_b)
+    assert printed_violation_ratio({"c": c, "d": c}, "c", "d") == pytest.approx(1.0)
