@@ -1,5 +1,8 @@
 # Checkable statements of Pena Fernandez (JRC), sec. V. Metrics: repro.metrics.penafernandez_dcsv and
 # repro.metrics.common; tolerances are stated, never widened to pass. Causes of failures: NOTES.md.
+# kind: reproduction (default) or check (true by construction of our inputs, a threshold we chose, or a
+# numerics check). controls: plausible wrong readings under which the claim should fail (NOTES.md,
+# "Controls, kinds and assumptions"); the rigid arm is CASE 1's (K, C) with its integrator.
 - id: aux16_tracks_better_than_aux02_case2
   figure: fig5
   experiments: [aux16_case2, aux02_case2]
@@ -10,10 +13,22 @@
   unit: "-"
   tolerance: {range: [0.0, 1.0]}
   source: sec. V, fig. 5
-  note: "RMS of the world-frame position error over 0-2 s, aux16 over aux02, CASE 2"
+  note: >-
+    RMS of the world-frame position error over 0-2 s, aux16 over aux02, CASE 2. The paper prints no size
+    ('better'; fig. 5's 3-D axes cannot resolve millimetres), so the range stays [0, 1]. WEAK: it passes
+    for the rigid arm too (the gain is the MPC's extra error feedback on the slow printed PD, not a
+    compensation of the flexibility) and for a faster PD
+  controls:
+    - id: rigid_arm
+      overrides: [model.K=1.0e11, model.C=1.0e4, integrator=radau_hold]
+      why: "a rigid joint 1: if the gain were the flexibility compensation the paper credits, it would vanish"
+    - id: critically_damped_pd
+      overrides: [controller.K_p=81.0]
+      why: "a PD someone might tune (K_p = K_d^2/4 = 81 with the printed K_d = 18): little left for the MPC to add"
 - id: aux16_does_not_reach_end_case2
   figure: fig5
   experiments: [aux16_case2]
+  kind: check
   statement: "the end-effector does not reach the end point (aux16, CASE 2)"
   metric: scalar_scaled
   args: {experiment: aux16_case2, name: error_end, scale: 1000.0}
@@ -21,7 +36,28 @@
   unit: mm
   tolerance: {range: [1.0, null]}
   source: sec. V, fig. 5
-  note: "distance from the printed end point at t = 2 s; 'not reached' read as more than 1 mm (chosen)"
+  note: >-
+    check, not evidence: distance from the printed end point at t = 2 s against a threshold we chose
+    (1 mm); every MPC run misses by more (aux16N CASE 2 1.46 mm, aux16 CASE 1 2.05 mm), so it cannot
+    tell aux16 from aux16N. The paper's cause of the miss is tested by aux16_end_miss_from_torsion
+- id: aux16_end_miss_from_torsion
+  figure: fig5
+  experiments: [aux16_case2, aux16_case1]
+  statement: "the end-effector does not reach the end point because the compensation for the additional torsional effect imposed on the first joint is insufficient"
+  metric: scalar_ratio
+  args: {numerator: aux16_case2, denominator: aux16_case1, name: error_end}
+  paper: "> 1"
+  unit: "-"
+  tolerance: {range: [1.0, null]}
+  source: sec. V, fig. 5
+  note: >-
+    end-point miss of aux16 with the torsion (CASE 2) over that without it (CASE 1, practically rigid):
+    the paper's cause implies a larger miss in CASE 2. Fails (0.74): our CASE 1 run misses by more (2.05
+    against 1.51 mm); the miss is the tracking lag of the N = 2 MPC, not the torsion (NOTES.md)
+  controls:
+    - id: polya_off
+      overrides: [controller.polya_degree=0]
+      why: "the Polya relaxation off (plain coefficient test, N_p = 0)"
 - id: aux16N_tracks_better_than_aux16_case2
   figure: fig5
   experiments: [aux16N_case2, aux16_case2]
@@ -30,8 +66,20 @@
   args: {numerator: aux16N_case2, denominator: aux16_case2, name: error_rms}
   paper: "< 1"
   unit: "-"
-  tolerance: {range: [0.0, 1.0]}
+  tolerance: {range: [0.0, 0.999]}
   source: sec. V, fig. 5
+  note: >-
+    RMS error of aux16N over aux16, CASE 2. 'improved' read as at least 0.1 % lower (was < 1: a ratio of
+    1 - 1e-9, what two runs that differ only in solver round-off give, counted as improved; chosen, not
+    printed, and not looked up against the value). The gain comes from N alone: with N = 2 in both runs
+    (only N_p raised) the ratio is 1 to 1e-9 (control same_horizon)
+  controls:
+    - id: same_horizon
+      overrides: [controller.horizon=2]
+      why: "only the Polya degree raised (N = 2 in both): the paper credits N_p along with N"
+    - id: polya_off
+      overrides: [controller.polya_degree=0]
+      why: "the Polya relaxation off in both (N_p = 0): only the horizon differs"
 - id: aux16N_tracks_better_than_aux16_case1
   figure: fig5
   experiments: [aux16N_case1, aux16_case1]
@@ -40,8 +88,13 @@
   args: {numerator: aux16N_case1, denominator: aux16_case1, name: error_rms}
   paper: "< 1"
   unit: "-"
-  tolerance: {range: [0.0, 1.0]}
+  tolerance: {range: [0.0, 0.999]}
   source: sec. V, fig. 5
+  note: "as the CASE 2 claim ('improved' read as at least 0.1 % lower RMS; was < 1)"
+  controls:
+    - id: same_horizon
+      overrides: [controller.horizon=2]
+      why: "only the Polya degree raised (N = 2 in both): the paper credits N_p along with N"
 - id: violation_drops_aux16_to_aux16N_case2
   figure: fig6
   experiments: [aux16_case2, aux16N_case2]
@@ -53,9 +106,14 @@
   tolerance: {range: [100.0, null]}
   source: sec. V, fig. 6
   note: >-
-    max ||A^T q'||_inf of aux16 over that of aux16N, CASE 2 ('orders of magnitude' read as >= 1e2). Fails:
-    with K = 9.025 N m/rad the joint-1 rate mismatch is set by the spring and the torque joint 1 must
-    transmit, which the MPC (it only shapes eta, through the rigid computed torque) barely changes (NOTES.md)
+    max |q1' - theta1'|/sqrt(2) (the physical rate mismatch of joint 1) of aux16 over aux16N, CASE 2
+    ('orders of magnitude' read as >= 1e2). Fails (1.0): the mismatch is set by the spring and the torque
+    joint 1 must transmit, which the MPC barely changes; no declared alternative rescues it (NOTES.md).
+    The printed formula read literally does not drop either (violation_printed_formula_drop_case1)
+  controls:
+    - id: rigid_arm
+      overrides: [model.K=1.0e11, model.C=1.0e4, integrator=radau_hold]
+      why: "a rigid joint 1: nothing left for the MPC to reduce"
 - id: violation_scale_aux16_case1
   figure: fig6
   experiments: [aux16_case1]
@@ -67,8 +125,14 @@
   tolerance: {range: [1.0e-7, 1.0e-5]}
   source: fig. 6a
   note: >-
-    fails: with K = 1e11 N m/rad our plant's joint-1 rate mismatch is ~1e-12 rad/s for every controller
-    (the deflection is tau/K); the paper's 1e-6 comes from CoppeliaSim's joint model (NOTES.md)
+    physical rate mismatch |q1' - theta1'|/sqrt(2); fig. 6a's axis (0 to ~6e-6) read as order 1e-6.
+    Fails: with K = 1e11 N m/rad it is ~1.6e-12 rad/s for every controller (the deflection is tau/K); no
+    declared alternative rescues it. The printed formula evaluated literally gives 1.6e-6 here
+    (violation_printed_formula_scale_aux16_case1), rounding of a quantity zero by construction
+  controls:
+    - id: case2_spring
+      overrides: [model.K=9.025, model.C=6.650, integrator=rk4]
+      why: "the other case's spring (the two cases are drawn on one axis in fig. 6a)"
 - id: violation_scale_aux16_case2
   figure: fig6
   experiments: [aux16_case2]
@@ -80,8 +144,13 @@
   tolerance: {range: [1.0e-7, 1.0e-5]}
   source: fig. 6a
   note: >-
-    fails: a spring of 9.025 N m/rad between motor and link of an arm with ~1-3 kg m^2 about joint 1 gives
-    rate mismatches of ~1e-2 rad/s in a 2 s motion; 1e-6 is not physically reachable with this K (NOTES.md)
+    physical rate mismatch; fails (3.3e-2 rad/s): a spring of 9.025 N m/rad between motor and link of an
+    arm with ~1-3 kg m^2 about joint 1 gives rate mismatches of ~1e-2 rad/s in a 2 s motion, under every
+    declared alternative (NOTES.md)
+  controls:
+    - id: rigid_arm
+      overrides: [model.K=1.0e11, model.C=1.0e4, integrator=radau_hold]
+      why: "CASE 1's spring on CASE 2's run (the two are on one axis in fig. 6a)"
 - id: violation_scale_aux16N_case1
   figure: fig6
   experiments: [aux16N_case1]
@@ -92,10 +161,70 @@
   unit: rad/s
   tolerance: {range: [1.0e-11, 1.0e-9]}
   source: fig. 6b
-  note: "fails by about one order: ~1.7e-12 rad/s, the same as aux16 and aux02 (set by K = 1e11, not by the controller)"
+  note: >-
+    physical rate mismatch; fig. 6b's axis (0 to ~2e-10) read as order 1e-10. Fails by about one order:
+    ~1.7e-12 rad/s, the same as aux16 and aux02 (set by K = 1e11, not by the controller)
+  controls:
+    - id: case2_spring
+      overrides: [model.K=9.025, model.C=6.650, integrator=rk4]
+      why: "the other case's spring (the two cases are drawn on one axis in fig. 6b)"
+- id: violation_printed_formula_drop_case1
+  figure: fig6
+  experiments: [aux16_case1, aux16N_case1]
+  statement: "the scale in Fig. 6b (1e-10) is lower than in Fig. 6a (1e-6): epsilon changed from order 1e-6 to 1e-10"
+  metric: printed_violation_ratio
+  args: {numerator: aux16_case1, denominator: aux16N_case1}
+  paper: 1.0e4
+  unit: "-"
+  tolerance: {range: [100.0, null]}
+  source: sec. V, fig. 6; A(q) of sec. II item (ii)
+  note: >-
+    the printed A(q) = (I - S_b (S_b^T S_b)^-1 S_b^T) S_b (S_b^T S_b)^-1 evaluated literally in double
+    precision (S_b = J_b^-1; the exactly singular start left out): max of aux16 over that of aux16N,
+    CASE 1. The formula is zero by construction, so its values are rounding that grows with cond(J_b)
+    (~1e8 along this path, near the wrist singularity); fails (0.24): rounding does not follow the controller
+  controls:
+    - id: case2_spring
+      overrides: [model.K=9.025, model.C=6.650, integrator=rk4]
+      why: "the other case (fig. 6 draws both on one axis)"
+- id: violation_printed_formula_scale_aux16_case1
+  figure: fig6
+  experiments: [aux16_case1]
+  statement: "aux16: ||A^T(q) q'||_inf of order 1e-6 (fig. 6a), the printed A(q) evaluated as written"
+  metric: printed_violation_max
+  args: {experiment: aux16_case1}
+  paper: 1.0e-6
+  unit: rad/s
+  tolerance: {range: [1.0e-7, 1.0e-5]}
+  source: fig. 6a; A(q) of sec. II item (ii)
+  note: >-
+    passes (1.6e-6 rad/s) but as rounding: the maximum comes from the first samples after the singular
+    start (cond(J_b) ~ 1e15 there; ~1e-12 to 1e-9 once the arm has left it); the same evaluation on the
+    CASE 2 run gives 1.2 (control case2_spring). The paper's order 1e-6 is of this kind; it says
+    nothing about the flexibility
+  controls:
+    - id: case2_spring
+      overrides: [model.K=9.025, model.C=6.650, integrator=rk4]
+      why: "the other case (fig. 6a draws both on one axis at 1e-6)"
+- id: violation_printed_formula_scale_aux16N_case1
+  figure: fig6
+  experiments: [aux16N_case1]
+  statement: "aux16N: ||A^T(q) q'||_inf of order 1e-10 (fig. 6b), the printed A(q) evaluated as written"
+  metric: printed_violation_max
+  args: {experiment: aux16N_case1}
+  paper: 1.0e-10
+  unit: rad/s
+  tolerance: {range: [1.0e-11, 1.0e-9]}
+  source: fig. 6b; A(q) of sec. II item (ii)
+  note: "fails (6.6e-6 rad/s): the rounding near the singular start is as large as for aux16"
+  controls:
+    - id: case2_spring
+      overrides: [model.K=9.025, model.C=6.650, integrator=rk4]
+      why: "the other case (fig. 6b draws both on one axis at 1e-10)"
 - id: polya_certificate_exists
   figure: polya
   experiments: [polya]
+  kind: check
   statement: "if p is positive on the simplex, all coefficients of p (sum theta)^N_p are positive for N_p large enough"
   metric: scalar
   args: {experiment: polya, name: polya_degree_a}
@@ -103,10 +232,13 @@
   unit: "-"
   tolerance: {abs: 0}
   source: Theorem 1
-  note: "p = t1^2 - t1 t2 + t2^2 (min 1/4 on the simplex): the smallest N_p is 3 (closed form in tests)"
+  note: >-
+    check of our Polya code on a polynomial with a closed-form answer (p = t1^2 - t1 t2 + t2^2, min 1/4:
+    smallest N_p = 3), not a result of the paper's experiments
 - id: polya_p3_bound_valid
   figure: polya
   experiments: [polya]
+  kind: check
   statement: "P3: N_p > d(d-1)/2 L_max/L_min - d makes all coefficients positive"
   metric: scalar
   args: {experiment: polya, name: bound_minus_degree_a}
@@ -114,10 +246,11 @@
   unit: "-"
   tolerance: {range: [0.0, null]}
   source: Algorithm 1, step P3
-  note: "the P3 (Powers-Reznick) bound minus the smallest working degree"
+  note: "check: the P3 (Powers-Reznick) bound minus the smallest working degree, on the same polynomial (a theorem on our code)"
 - id: polya_no_certificate_negative
   figure: polya
   experiments: [polya]
+  kind: check
   statement: "a polynomial negative somewhere on the simplex gets no certificate"
   metric: scalar
   args: {experiment: polya, name: certificate_b}
@@ -125,4 +258,6 @@
   unit: "-"
   tolerance: {abs: 0}
   source: Theorem 1 (converse)
-  note: "p = (t1 - t2)^2 - 0.01 (t1 + t2)^2, negative at the centre; searched up to N_p = 60"
+  note: >-
+    check, a tautology: non-negative coefficients imply p >= 0 on the simplex, so a polynomial negative
+    at the centre (p = (t1 - t2)^2 - 0.01 (t1 + t2)^2) can have no certificate; searched up to N_p = 60

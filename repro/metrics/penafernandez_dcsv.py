@@ -30,13 +30,16 @@ def printed_constraint_violation(model: object, q: "np.ndarray", qd: "np.ndarray
     ``A = (I - S_b (S_b^T S_b)^-1 S_b^T) S_b (S_b^T S_b)^-1``, ``q'`` the six link rates [rad/s].
 
     For an invertible ``J_b`` the projector is exactly zero, so the value is the rounding error of that
-    product (it grows with cond(J_b)); NaN where ``J_b`` is singular to working precision (q = 0).
+    product (it grows with cond(J_b)); NaN where ``J_b`` is singular to working precision,
+    cond(J_b) >= 1/eps (the start q = 0 and the samples that have not yet left it measurably).
     """
     import numpy as np
 
     from repro.controllers.aux02 import body_jacobian
 
     J = body_jacobian(model, np.asarray(q, dtype=float))
+    if not np.linalg.cond(J) < 1.0 / np.finfo(float).eps:
+        return float("nan")
     try:
         S = np.linalg.inv(J)
         G = np.linalg.inv(S.T @ S)
@@ -62,7 +65,7 @@ def _printed_violation_series(res: Result) -> "np.ndarray":
 def printed_violation_max(results: Mapping[str, Result], experiment: str) -> float:
     """Largest finite ||A^T(q) q'||_inf over the run with the printed A(q) evaluated literally (fig. 6,
     sec. II item ii; :func:`printed_constraint_violation`): the samples where J_b is singular to working
-    precision (the start q = 0) are left out."""
+    precision (cond(J_b) >= 1/eps: the start q = 0 and the next sample) are left out."""
     import numpy as np
 
     v = _printed_violation_series(need(results, experiment))

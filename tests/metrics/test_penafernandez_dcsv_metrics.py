@@ -48,6 +48,8 @@ def test_printed_formula_is_zero_up_to_rounding() -> None:
     qd = np.array([0.5, -0.2, 0.7, 0.1, -0.3, 0.2, 0.5])
     assert printed_constraint_violation(model, q, qd) < 1e-12
     assert np.isnan(printed_constraint_violation(model, np.zeros(7), qd))  # J_b singular at q = 0
+    # not yet measurably away from it: cond(J_b) ~ 1e17 > 1/eps, left out too
+    assert np.isnan(printed_constraint_violation(model, np.array([0, 0, 1e-18, 0, -5e-19, 0, 0.0]), qd))
 
 
 def test_printed_violation_max_skips_singular_samples_and_ratio() -> None:
