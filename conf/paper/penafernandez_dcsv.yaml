@@ -47,7 +47,8 @@ paper:
         geared UR5 base motor. It sets the joint-1 spring mode and, with rho, the only
         scheduled coefficient c = C (1/J_m + rho) of the LPV model (+-2.6 % over the polytope at 0.1)
       alternatives:
-        J_m_0_01: [model.J_m=0.01]
+        # a light rotor makes CASE 2 stiff (C/J_m = 665 1/s): RK4 at 10 ms cannot step it, Radau can
+        J_m_0_01: [model.J_m=0.01, integrator=radau_hold]
         J_m_1: [model.J_m=1.0]
     dcsv_radius:
       text: "(13) p^T C p <= V*; V*, C = diag(a, b) and Lemma 1's alpha_k, c, mu not printed (or garbled)"

@@ -49,6 +49,13 @@ def printed_constraint_violation(model: object, q: "np.ndarray", qd: "np.ndarray
     return float(np.max(np.abs(A.T @ np.asarray(qd, dtype=float)[:6])))
 
 
+def _stored_precision(x: "np.ndarray") -> "np.ndarray":
+    """``x`` rounded to 10 significant digits, as a stored Result's CSV holds it."""
+    import numpy as np
+
+    return np.vectorize(lambda v: float(f"{v:.10g}"))(np.asarray(x, dtype=float))
+
+
 def _printed_violation_series(res: Result) -> "np.ndarray":
     import numpy as np
 
@@ -56,8 +63,11 @@ def _printed_violation_series(res: Result) -> "np.ndarray":
 
     model = UR5Flexible()  # the kinematics (DH) only: K, C and J_m do not enter J_b
     d = res.data
-    q = d[[f"q{i}" for i in range(1, 8)]].to_numpy(dtype=float)
-    qd = d[[f"qd{i}" for i in range(1, 7)]].to_numpy(dtype=float)
+    # the states at the precision a stored Result keeps (repro.results writes %.10g): the rounding this
+    # formula shows changes with the last digits of q, and a claim's value must not depend on whether
+    # its Result came from the cache
+    q = _stored_precision(d[[f"q{i}" for i in range(1, 8)]].to_numpy(dtype=float))
+    qd = _stored_precision(d[[f"qd{i}" for i in range(1, 7)]].to_numpy(dtype=float))
     return np.array([printed_constraint_violation(model, a, b) for a, b in zip(q, qd)])
 
 

@@ -67,3 +67,15 @@ def test_printed_violation_max_skips_singular_samples_and_ratio() -> None:
     near_value = printed_violation_max({"c": c}, "c")
     assert near_value > 1e3 * max(value, 1e-300)  # the rounding grows with cond(J_b)
     assert printed_violation_ratio({"c": c, "d": c}, "c", "d") == pytest.approx(1.0)
+
+
+def test_printed_violation_reads_the_stored_precision() -> None:
+    """The same value from a Result in memory and from its copy with 10 significant digits."""
+    from repro.metrics.penafernandez_dcsv import printed_violation_max
+
+    q = [0.3, -0.8, 1e-4 + 1.234567890123e-13, -0.5, 0.9, 0.4, 0.3]
+    rates = [0.5, -0.2, 0.7, 0.1, -0.3, 0.2, 0.5]
+    stored = [float(f"{v:.10g}") for v in q]
+    a = printed_violation_max({"a": _run("a", [q], [rates])}, "a")
+    b = printed_violation_max({"b": _run("b", [stored], [rates])}, "b")
+    assert a == b
