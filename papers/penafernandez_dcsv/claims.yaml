@@ -17,7 +17,9 @@
     RMS of the world-frame position error over 0-2 s, aux16 over aux02, CASE 2. The paper prints no size
     ('better'; fig. 5's 3-D axes cannot resolve millimetres), so the range stays [0, 1]. WEAK: it passes
     for the rigid arm too (the gain is the MPC's extra error feedback on the slow printed PD, not a
-    compensation of the flexibility) and for a faster PD
+    compensation of the flexibility) and for a faster PD. Depends on dcsv_radius: with a binding DCSV
+    polytope (V* radius 0.3 N m) aux16 tracks worse than aux02 (1.40; evaluated on the MPC run alone,
+    aux02 has no such key)
   controls:
     - id: rigid_arm
       overrides: [model.K=1.0e11, model.C=1.0e4, integrator=radau_hold]
@@ -39,7 +41,7 @@
   note: >-
     check, not evidence: distance from the printed end point at t = 2 s against a threshold we chose
     (1 mm); every MPC run misses by more (aux16N CASE 2 1.46 mm, aux16 CASE 1 2.05 mm), so it cannot
-    tell aux16 from aux16N. The paper's cause of the miss is tested by aux16_end_miss_from_torsion
+    tell aux16 from aux16N (with lambda = 0.01 it misses by 0.96 mm). The paper's cause of the miss is tested by aux16_end_miss_from_torsion
 - id: aux16_end_miss_from_torsion
   figure: fig5
   experiments: [aux16_case2, aux16_case1]
@@ -52,8 +54,11 @@
   source: sec. V, fig. 5
   note: >-
     end-point miss of aux16 with the torsion (CASE 2) over that without it (CASE 1, practically rigid):
-    the paper's cause implies a larger miss in CASE 2. Fails (0.74): our CASE 1 run misses by more (2.05
-    against 1.51 mm); the miss is the tracking lag of the N = 2 MPC, not the torsion (NOTES.md)
+    the paper's cause implies a larger miss in CASE 2. Fails (0.74) at our readings: the CASE 1 run misses
+    by more (2.05 against 1.51 mm). Not a disagreement with the paper: it passes under five declared
+    alternatives (J_m = 0.01: 1.12; binding DCSV polytope: 6.8; T_s = 20 ms: 1.16; R = 1: 1.01;
+    lambda = 0.2: 1.02), so at our readings the miss is the N = 2 MPC's tracking lag, and at others the
+    torsion's (NOTES.md)
   controls:
     - id: polya_off
       overrides: [controller.polya_degree=0]
@@ -69,10 +74,11 @@
   tolerance: {range: [0.0, 0.999]}
   source: sec. V, fig. 5
   note: >-
-    RMS error of aux16N over aux16, CASE 2. 'improved' read as at least 0.1 % lower (was < 1: a ratio of
-    1 - 1e-9, what two runs that differ only in solver round-off give, counted as improved; chosen, not
-    printed, and not looked up against the value). The gain comes from N alone: with N = 2 in both runs
-    (only N_p raised) the ratio is 1 to 1e-9 (control same_horizon)
+    RMS error of aux16N over aux16, CASE 2. 'improved' read as at least 0.1 % lower (was < 1, which counts
+    as improved a ratio of 1 - 4e-7, what two runs that differ only in the Polya degree give; 0.1 % is
+    chosen, not printed, and was not set against the value, which is 2.6 % below 1). The gain comes from N alone: with N = 2 in both runs
+    (only N_p raised) the ratio is 1 to 4e-7 (control same_horizon). Depends on dcsv_radius (binding
+    polytope: 1.16) and dls_damping (lambda = 0.01: 1.013)
   controls:
     - id: same_horizon
       overrides: [controller.horizon=2]
@@ -163,7 +169,8 @@
   source: fig. 6b
   note: >-
     physical rate mismatch; fig. 6b's axis (0 to ~2e-10) read as order 1e-10. Fails by about one order:
-    ~1.7e-12 rad/s, the same as aux16 and aux02 (set by K = 1e11, not by the controller)
+    ~1.7e-12 rad/s, the same as aux16 and aux02 (set by K = 1e11, not by the controller). Depends on
+    rotor_inertia: J_m = 1 kg m^2 gives 1.14e-11 (inside, as does aux16 CASE 1 then: no drop either)
   controls:
     - id: case2_spring
       overrides: [model.K=9.025, model.C=6.650, integrator=rk4]
@@ -182,7 +189,8 @@
     the printed A(q) = (I - S_b (S_b^T S_b)^-1 S_b^T) S_b (S_b^T S_b)^-1 evaluated literally in double
     precision (S_b = J_b^-1; the exactly singular start left out): max of aux16 over that of aux16N,
     CASE 1. The formula is zero by construction, so its values are rounding that grows with cond(J_b)
-    (~1e8 along this path, near the wrist singularity); fails (0.24): rounding does not follow the controller
+    (1e10-1e12 in the first samples, 1e3-1e4 later: the wrist stays near its singularity); fails (0.24)
+    under every declared alternative: rounding does not follow the controller
   controls:
     - id: case2_spring
       overrides: [model.K=9.025, model.C=6.650, integrator=rk4]
@@ -199,8 +207,9 @@
   source: fig. 6a; A(q) of sec. II item (ii)
   note: >-
     passes (1.6e-6 rad/s) but as rounding: the maximum comes from the first samples after the singular
-    start (cond(J_b) ~ 1e15 there; ~1e-12 to 1e-9 once the arm has left it); the same evaluation on the
-    CASE 2 run gives 1.2 (control case2_spring). The paper's order 1e-6 is of this kind; it says
+    start (t = 0.02 s, cond(J_b) ~ 1e12; 1e-13 to 1e-11 once the arm has left it); the CASE 2 run gives
+    1.9e-5 (control case2_spring), and it flips with inputs that do not touch the kinematics (T_s = 20 ms:
+    8.7e-8; R = 1: 1.8e-5). The paper's order 1e-6 is consistent with rounding of this kind; it says
     nothing about the flexibility
   controls:
     - id: case2_spring
@@ -216,7 +225,7 @@
   unit: rad/s
   tolerance: {range: [1.0e-11, 1.0e-9]}
   source: fig. 6b; A(q) of sec. II item (ii)
-  note: "fails (6.6e-6 rad/s): the rounding near the singular start is as large as for aux16"
+  note: "fails (6.6e-6 rad/s) under every declared alternative: the rounding near the singular start is as large as for aux16"
   controls:
     - id: case2_spring
       overrides: [model.K=9.025, model.C=6.650, integrator=rk4]
