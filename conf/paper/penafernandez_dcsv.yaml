@@ -56,9 +56,10 @@ paper:
       why: >-
         chosen (NOTES.md, "MPC") as about 10x the largest spring torque of the aux02 runs, so that the
         constraint is a safety bound that never makes the LP infeasible; it is never active in our runs
-        (spring torques 0.35-0.57 N m), i.e. the DCSV mechanism is off at this reading
+        (transmitted torque at most 0.34-0.39 N m, |K delta| <= 0.17 N m, |C delta'| <= 0.32 N m), i.e. the DCSV
+        mechanism is off at this reading
       alternatives:
-        # below the spring torques of the runs: Omega binds (softened by its penalised slack)
+        # radius below |C delta'| of the runs: Omega binds (softened by its penalised slack)
         binding_0_3: ["controller.dcsv_radii=[0.3,0.3]"]
     sample_time:
       text: "not printed: the controller talked to CoppeliaSim over its remote API"
