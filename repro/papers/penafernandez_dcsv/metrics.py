@@ -72,7 +72,7 @@ def _printed_violation_series(res: Result) -> "np.ndarray":
 
 
 @metric("printed_violation_max")
-def printed_violation_max(results: Mapping[str, Result], experiment: str) -> float:
+def printed_violation_max(results: Mapping[str, Result], experiment: Experiment) -> float:
     """Largest finite ||A^T(q) q'||_inf over the run with the printed A(q) evaluated literally (fig. 6,
     sec. II item ii; :func:`printed_constraint_violation`): the samples where J_b is singular to working
     precision (cond(J_b) >= 1/eps: the start q = 0 and the next sample) are left out."""
@@ -86,7 +86,7 @@ def printed_violation_max(results: Mapping[str, Result], experiment: str) -> flo
 
 
 @metric("printed_violation_ratio")
-def printed_violation_ratio(results: Mapping[str, Result], numerator: str, denominator: str) -> float:
+def printed_violation_ratio(results: Mapping[str, Result], numerator: Experiment, denominator: Experiment) -> float:
     """:func:`printed_violation_max` of one run over that of another (fig. 6a over fig. 6b)."""
     den = printed_violation_max(results, denominator)
     if den == 0.0:
