@@ -86,10 +86,10 @@
 # --- the critical weights in simulation (issue 17) ---------------------------------------------------------
 - id: alpha2_c_simulated
   figure: alpha2_above
-  experiments: [alpha2_0p91, alpha2_0p93]
+  experiments: [alpha2_0p91, alpha2_0p93, fig8]
   statement: "alpha2 < alpha2c = 0.92 tracks and alpha2 > alpha2c diverges: simulated at 0.91 and 0.93"
   metric: tracking_bracket
-  args: {stable: alpha2_0p91, unstable: alpha2_0p93, signals: [e_r1, e_r2], bound: 1.0e-2}
+  args: {stable: alpha2_0p91, unstable: alpha2_0p93, reference: fig8, signals: [e_r1, e_r2], factor: 10.0}
   paper: 1.0
   unit: "-"
   tolerance: {range: [1.0, 1.0]}
@@ -103,16 +103,16 @@
       overrides: [model.m_p=0.0, model.J_p=0.0]
       why: "a bare link 2 (no payload), a simpler model"
   note: >-
-    1 when the lap at 0.91 keeps both joint errors within 1e-2 rad (the extent of fig. 11's printed
-    axes) and the run at 0.93 diverges or leaves that; the bracket is the paper's 0.92 +- its last
+    1 when the lap at 0.91 tracks and the run at 0.93 does not ("tracks": no divergence and the largest
+    joint error within ten times that of fig8, the same motion at alpha = (0.8, 0.9)); the bracket is the paper's 0.92 +- its last
     printed digit; it replaces the single run at 0.95 (former alpha2_above_diverges,
     which the experiment alpha2_above and its figure still show)
 - id: alpha1_above_paper_loses_tracking
   figure: closed_loop
-  experiments: [alpha1_0p90]
+  experiments: [alpha1_0p90, fig8]
   statement: "alpha1 above alpha1c = 0.85 destabilises the loop: simulated at alpha1 = 0.90 (alpha2 = 0.9)"
   metric: tracking_lost
-  args: {experiment: alpha1_0p90, signals: [e_r1, e_r2], bound: 1.0e-2}
+  args: {experiment: alpha1_0p90, reference: fig8, signals: [e_r1, e_r2], factor: 10.0}
   paper: 1.0
   unit: "-"
   tolerance: {range: [1.0, 1.0]}
@@ -123,15 +123,15 @@
       overrides: [controller.coupling=exact]
       why: "the exact MIMO linearisation of both outputs (the coupled linear part loses stability at alpha1 = 0.912)"
   note: >-
-    1 when the lap diverges or a joint error leaves 1e-2 rad (the extent of fig. 11's printed axes); the
-    paper's alpha1_c implies that above 0.85; a tracking lap at 0.90 is the strongest evidence against
+    1 when the lap diverges or its largest joint error is more than ten times that of fig8 (the same
+    motion at alpha1 = 0.8); the paper's alpha1_c implies that above 0.85; a tracking lap at 0.90 is the strongest evidence against
     0.85 for this model
 - id: alpha1_c_simulated
   figure: closed_loop
-  experiments: [alpha1_1p03, alpha1_1p10]
+  experiments: [alpha1_1p03, alpha1_1p10, fig8]
   statement: "(check, ours) the simulated loop tracks at alpha1 = 1.03 and loses tracking at 1.10, around the linearised closed loop's 1.041"
   metric: tracking_bracket
-  args: {stable: alpha1_1p03, unstable: alpha1_1p10, signals: [e_r1, e_r2], bound: 1.0e-2}
+  args: {stable: alpha1_1p03, unstable: alpha1_1p10, reference: fig8, signals: [e_r1, e_r2], factor: 10.0}
   paper: "1 (ours: closed_loop 1.041)"
   unit: "-"
   tolerance: {range: [1.0, 1.0]}
@@ -139,8 +139,8 @@
   kind: check
   note: >-
     a check of our closed-loop linearisation by simulation, not a number the paper prints; at 1.05 the
-    unstable mode grows too slowly to leave 1e-2 rad within the lap (max |e_r1| 1.8e-3), at 1.10 e_r1
-    reaches 0.49 rad
+    unstable mode grows too slowly to show within the lap (max |e_r1| 1.8e-3 against 1.7e-3 at 0.8),
+    at 1.10 e_r1 reaches 0.49 rad
 
 # --- figures 9-11 -----------------------------------------------------------------------------------------
 - id: Q1_in_fig9_range

@@ -19,31 +19,41 @@ def scalar_gap(results: Mapping[str, Result], experiment: str, a: str, b: str) -
 
 
 
-def _lost(res: Result, signals: Sequence[str], bound: float) -> bool:
-    """True when the run left the divergence bound (``scalars.diverged``) or some |signal| exceeds bound."""
+def _peak(res: Result, signals: Sequence[str]) -> float:
+    """Largest |signal| over the run, over all ``signals``."""
+    return float(max(np.nanmax(np.abs(res.data[s].to_numpy())) for s in signals))
+
+
+def _lost(res: Result, reference: Result, signals: Sequence[str], factor: float) -> bool:
+    """True when the run left the divergence bound (``scalars.diverged``) or its largest |signal| is more
+    than ``factor`` times that of the ``reference`` run (the same motion at the paper's weights)."""
     if float(res.scalars.get("diverged", 0.0)) == 1.0:
         return True
-    d = res.data
-    return bool(any(np.nanmax(np.abs(d[s].to_numpy())) > bound for s in signals))
+    return _peak(res, signals) > factor * _peak(reference, signals)
 
 
 @metric("tracking_lost")
-def tracking_lost(results: Mapping[str, Result], experiment: str, signals: Sequence[str],
-                  bound: float) -> float:
-    """1.0 when the run diverged or one of |signals| exceeded ``bound`` (the loop lost tracking), else 0.0.
+def tracking_lost(results: Mapping[str, Result], experiment: str, reference: str, signals: Sequence[str],
+                  factor: float = 10.0) -> float:
+    """1.0 when the run ``experiment`` diverged or its largest |signal| exceeds ``factor`` times that of
+    the run ``reference`` (the same motion at the paper's weights alpha = (0.8, 0.9)), else 0.0.
 
-    The run is a ``simulate_unstable`` experiment (its Result is ``ok`` and carries ``scalars.diverged``).
-    Used for a weight above the paper's critical value, which props. 3-5 (internal dynamics (25), (34))
-    imply cannot be tracked."""
-    return 1.0 if _lost(need(results, experiment), signals, float(bound)) else 0.0
+    ``experiment`` is a ``simulate_unstable`` run (its Result is ``ok`` and carries ``scalars.diverged``).
+    Used for a weight above the paper's critical value, where props. 3-5 (internal dynamics (25), (34))
+    imply the loop cannot track. Relative to the reference run, so that a faster motion, which raises
+    every error, is not taken for instability."""
+    ref = need(results, reference)
+    return 1.0 if _lost(need(results, experiment), ref, signals, float(factor)) else 0.0
 
 
 @metric("tracking_bracket")
-def tracking_bracket(results: Mapping[str, Result], stable: str, unstable: str, signals: Sequence[str],
-                     bound: float) -> float:
-    """1.0 when the run ``stable`` kept every |signal| within ``bound`` without diverging and the run
-    ``unstable`` diverged or exceeded it, else 0.0: a bracket of a critical weight in simulation (props.
-    3-5: the internal dynamics (25), (34) are stable below the critical weight, unstable above it)."""
-    below = _lost(need(results, stable), signals, float(bound))
-    above = _lost(need(results, unstable), signals, float(bound))
+def tracking_bracket(results: Mapping[str, Result], stable: str, unstable: str, reference: str,
+                     signals: Sequence[str], factor: float = 10.0) -> float:
+    """1.0 when the run ``stable`` tracks (no divergence, largest |signal| within ``factor`` times that of
+    the ``reference`` run) and the run ``unstable`` does not, else 0.0: a bracket of a critical weight in
+    simulation (props. 3-5: the internal dynamics (25), (34) are stable below the critical weight and
+    unstable above it)."""
+    ref = need(results, reference)
+    below = _lost(need(results, stable), ref, signals, float(factor))
+    above = _lost(need(results, unstable), ref, signals, float(factor))
     return 1.0 if (not below and above) else 0.0

@@ -31,7 +31,8 @@ def paper_cfg(*overrides: str) -> DictConfig:
 def test_paper_config_composes(hydra_context: None) -> None:
     c = paper_cfg()
     assert set(c.paper.experiments) == {"fig8", "exact", "radau", "damping", "alpha2_above", "stability", "nyquist",
-                                        "closed_loop"}
+                                        "closed_loop", "alpha2_0p91", "alpha2_0p93", "alpha1_0p90", "alpha1_1p03",
+                                        "alpha1_1p10"}
     assert {"fig5", "fig6", "fig7", "fig8", "fig9", "fig10", "fig11"} <= set(c.paper.figures)
     integrator = build(c.integrator)
     assert isinstance(integrator, AdaptiveRK) and integrator.method == "LSODA" and not integrator.hold
