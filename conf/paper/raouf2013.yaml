@@ -140,8 +140,8 @@ paper:
       overrides: [controller.alpha2=0.91]
     alpha2_0p93:
       kind: repro.papers.raouf2013.simulate_unstable
-      description: "bracket of alpha2_c in simulation: alpha2 = 0.93 (the paper's 0.92 + 0.01), 0.1 ms samples; expected to diverge"
-      overrides: [controller.alpha2=0.93, integrator.dt=1.0e-4, sim.duration=0.05]
+      description: "bracket of alpha2_c in simulation: alpha2 = 0.93 (the paper's 0.92 + 0.01), 0.5 s at 0.1 ms samples; expected to diverge"
+      overrides: [controller.alpha2=0.93, integrator.dt=1.0e-4, sim.duration=0.5]
     alpha1_0p90:
       kind: repro.papers.raouf2013.simulate_unstable
       description: "alpha1 = 0.90 above the paper's alpha1_c = 0.85 (the paper implies divergence), one lap"

@@ -51,7 +51,7 @@
     only because our alpha1_c is far above the paper's; the former alpha1_below_singular_along_motion is
     merged here), outside [0, 1); the coupled 4x4 linear part gives 0.912 and the whole hierarchical
     closed loop 1.04; no declared alternative (motor-2 mass, damping, gains, trajectory) brings it to
-    0.85 (NOTES.md, "Critical weight of link 1" and "Controls, kinds and assumptions")
+    0.85 (NOTES.md, "Stability analysis" and "Controls, kinds and assumptions")
 - id: alpha1_c_closed_loop
   figure: closed_loop
   experiments: [closed_loop]
@@ -135,7 +135,7 @@
   paper: "1 (ours: closed_loop 1.041)"
   unit: "-"
   tolerance: {range: [1.0, 1.0]}
-  source: NOTES.md, "Critical weight of link 1"
+  source: NOTES.md, "Stability analysis"
   kind: check
   note: >-
     a check of our closed-loop linearisation by simulation, not a number the paper prints; at 1.05 the
