@@ -26,7 +26,7 @@
       why: "Table 1's payload inertia 0.0005 kg m^2 read with a dropped zero (0.005), a scan misreading"
   note: >-
     root-found from the eigenvalues of A_f0 (bisection); the tolerance is the printed two decimals (0.92
-    truncated or rounded: [0.91, 0.93]). It is the singular weight M44/(beta2 M42) of prop. 1 (unit test
+    truncated or rounded: [0.91, 0.93]); ours, 0.9289, prints as 0.92 truncated but 0.93 rounded. It is the singular weight M44/(beta2 M42) of prop. 1 (unit test
     tests/analysis/test_internal_dynamics.py), and M42, M44 do not depend on the configuration, so it is
     the same along the whole motion: the paper's "alpha2 = 0.9 respects (25)" is this claim (the former
     alpha2_below_singular_along_motion and alpha2_c_is_singular_weight are merged into it)
