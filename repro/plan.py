@@ -357,6 +357,7 @@ def make_plan(cfg: DictConfig, task_overrides: Iterable[str]) -> Plan:
         raise UserError(f"papers/{key}/claims.yaml: {exc}") from None
     assumptions = load_assumptions(paper)
     judged: dict[str, ClaimPlan] = {}
+    applied: set[tuple[str, str]] = set()  # the alternatives that compose for some claim's experiment
     for claim in claims:
         where = f"papers/{key}/claims.yaml: claim {claim.id!r}"
         names = expand_ids(claim.experiments, experiments, grids, f"{where}: experiments")
@@ -407,9 +408,17 @@ def make_plan(cfg: DictConfig, task_overrides: Iterable[str]) -> Plan:
                 mapping = {}
                 for name in names:
                     exp = experiments[name]
-                    run = Run(f"{name}@alt:{assumption.id}/{alt}", name, exp.kind,
-                              composer.compose(name, overrides, awhere), exp.expect, exp.grid, "alternative",
-                              exp.overrides)
+                    try:
+                        alt_cfg = composer.compose(name, overrides, awhere)
+                    except UserError:
+                        # the reading is about a part this experiment does not have (a key of another
+                        # controller): it does not touch it; an alternative that touches no experiment of
+                        # the paper is refused below
+                        mapping[name] = name
+                        continue
+                    applied.add((assumption.id, alt))
+                    run = Run(f"{name}@alt:{assumption.id}/{alt}", name, exp.kind, alt_cfg, exp.expect,
+                              exp.grid, "alternative", exp.overrides)
                     if run.cache_key().config == runs[name].cache_key().config:
                         mapping[name] = name  # the alternative does not touch this experiment
                         continue
@@ -420,6 +429,11 @@ def make_plan(cfg: DictConfig, task_overrides: Iterable[str]) -> Plan:
                 cplan.alternatives[(assumption.id, alt)] = mapping
         judged[claim.id] = cplan
 
+    if cfg.experiment is None:
+        for assumption in assumptions:
+            for alt, overrides in assumption.alternatives:
+                if judged and (assumption.id, alt) not in applied:
+                    composer.compose(selected[0], overrides, f"paper.assumptions.{assumption.id}.alternatives.{alt}")
     figures: dict[str, dict[str, Any]] = {}
     reads: dict[str, frozenset[str] | None] = {}
     for fid, spec_node in paper.figures.items():

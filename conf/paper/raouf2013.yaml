@@ -136,23 +136,26 @@ paper:
       description: whole closed loop linearised at rest at the first vertex, against each weight (check of props. 3-5)
 
     alpha2_0p91:
-      kind: repro.papers.raouf2013.simulate_unstable
+      kind: simulate_unstable
       description: "bracket of alpha2_c in simulation: alpha2 = 0.91 (the paper's 0.92 - 0.01), one lap; expected to track"
       overrides: [controller.alpha2=0.91]
     alpha2_0p93:
-      kind: repro.papers.raouf2013.simulate_unstable
+      kind: simulate_unstable
+      expect: diverged
       description: "bracket of alpha2_c in simulation: alpha2 = 0.93 (the paper's 0.92 + 0.01), 0.5 s at 0.1 ms samples; expected to diverge"
       overrides: [controller.alpha2=0.93, integrator.dt=1.0e-4, sim.duration=0.5]
     alpha1_0p90:
-      kind: repro.papers.raouf2013.simulate_unstable
+      kind: simulate_unstable
+      expect: diverged
       description: "alpha1 = 0.90 above the paper's alpha1_c = 0.85 (the paper implies divergence), one lap"
       overrides: [controller.alpha1=0.9]
     alpha1_1p03:
-      kind: repro.papers.raouf2013.simulate_unstable
+      kind: simulate_unstable
       description: "bracket of our closed-loop alpha1 threshold (1.041) in simulation: alpha1 = 1.03, one lap"
       overrides: [controller.alpha1=1.03]
     alpha1_1p10:
-      kind: repro.papers.raouf2013.simulate_unstable
+      kind: simulate_unstable
+      expect: diverged
       description: "bracket of our closed-loop alpha1 threshold (1.041) in simulation: alpha1 = 1.10, one lap"
       overrides: [controller.alpha1=1.1]
 

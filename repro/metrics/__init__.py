@@ -100,13 +100,14 @@ def metric_inputs(name: str, args: Mapping[str, Any]) -> MetricInputs:
     return MetricInputs(tuple(found["experiment"]), tuple(found["signal"]), tuple(found["scalar"]))
 
 
-def need(results: Mapping[str, Result], experiment: str) -> Result:
+def need(results: Mapping[str, Result], experiment: str, diverged_ok: bool = False) -> Result:
     """The Result of ``experiment``; MissingResult when it is absent or did not run to its end (a run that
-    diverged as its experiment expects is usable: its data end where it diverged)."""
+    diverged as its experiment expects is usable: its data end where it diverged; ``diverged_ok`` accepts
+    any divergence, for a metric that judges whether a run diverged)."""
     res = results.get(experiment)
     if res is None:
         raise MissingResult(f"experiment {experiment!r} has no result")
-    if not res.usable:
+    if not (res.usable or (diverged_ok and res.status == "diverged")):
         raise MissingResult(f"experiment {experiment!r} is {res.status}: {res.message}")
     return res
 

@@ -6,7 +6,7 @@ from typing import Mapping, Sequence
 
 import numpy as np
 
-from repro.metrics import Experiment, Scalar, metric, need
+from repro.metrics import Experiment, Scalar, Signals, metric, need
 from repro.results import Result
 
 
@@ -33,27 +33,28 @@ def _lost(res: Result, reference: Result, signals: Sequence[str], factor: float)
 
 
 @metric("tracking_lost")
-def tracking_lost(results: Mapping[str, Result], experiment: str, reference: str, signals: Sequence[str],
+def tracking_lost(results: Mapping[str, Result], experiment: Experiment, reference: Experiment, signals: Signals,
                   factor: float = 10.0) -> float:
     """1.0 when the run ``experiment`` diverged or its largest |signal| exceeds ``factor`` times that of
     the run ``reference`` (the same motion at the paper's weights alpha = (0.8, 0.9)), else 0.0.
 
-    ``experiment`` is a ``simulate_unstable`` run (its Result is ``ok`` and carries ``scalars.diverged``).
+    ``experiment`` is a ``simulate_unstable`` run (its status says whether it diverged, and so does
+    ``scalars.diverged``).
     Used for a weight above the paper's critical value, where props. 3-5 (internal dynamics (25), (34))
     imply the loop cannot track. Relative to the reference run, so that a faster motion, which raises
     every error, is not taken for instability."""
     ref = need(results, reference)
-    return 1.0 if _lost(need(results, experiment), ref, signals, float(factor)) else 0.0
+    return 1.0 if _lost(need(results, experiment, diverged_ok=True), ref, signals, float(factor)) else 0.0
 
 
 @metric("tracking_bracket")
-def tracking_bracket(results: Mapping[str, Result], stable: str, unstable: str, reference: str,
-                     signals: Sequence[str], factor: float = 10.0) -> float:
+def tracking_bracket(results: Mapping[str, Result], stable: Experiment, unstable: Experiment, reference: Experiment,
+                     signals: Signals, factor: float = 10.0) -> float:
     """1.0 when the run ``stable`` tracks (no divergence, largest |signal| within ``factor`` times that of
     the ``reference`` run) and the run ``unstable`` does not, else 0.0: a bracket of a critical weight in
     simulation (props. 3-5: the internal dynamics (25), (34) are stable below the critical weight and
     unstable above it)."""
     ref = need(results, reference)
-    below = _lost(need(results, stable), ref, signals, float(factor))
-    above = _lost(need(results, unstable), ref, signals, float(factor))
+    below = _lost(need(results, stable, diverged_ok=True), ref, signals, float(factor))
+    above = _lost(need(results, unstable, diverged_ok=True), ref, signals, float(factor))
     return 1.0 if (not below and above) else 0.0
