@@ -14,6 +14,7 @@ dotted lines where it is in view, and the figure's notes say so. A paper's own f
 
 from __future__ import annotations
 
+from contextvars import ContextVar
 from pathlib import Path
 from typing import Any, Callable, Iterable, Mapping
 
@@ -30,13 +31,21 @@ _LABELS = {"x": "x", "y": "y", "x_d": "x_d", "y_d": "y_d", "e_x": "e_x = x_d - x
            "e_y": "e_y = y_d - y", "u1": "u1 (motor 1)", "u2": "u2 (motor 2)"}
 
 
+#: when set (repro.api), the figures written are kept open here by file stem instead of being closed
+KEEP_FIGURES: ContextVar[dict[str, Any] | None] = ContextVar("KEEP_FIGURES", default=None)
+
+
 def save_figure(fig: Any, spec: Mapping[str, Any], path: Path) -> None:
-    """Title ``fig`` with the spec's ``title``, lay it out, write it to ``path`` (110 dpi) and close it:
-    the common end of every figure kind."""
+    """Title ``fig`` with the spec's ``title``, lay it out, write it to ``path`` (110 dpi) and close it
+    (or hand it to the caller that asked to keep the figures): the common end of every figure kind."""
     fig.suptitle(spec.get("title", ""), fontsize=10)
     fig.tight_layout()
     fig.savefig(path, dpi=110)
-    plt.close(fig)
+    kept = KEEP_FIGURES.get()
+    if kept is None:
+        plt.close(fig)
+    else:
+        kept[Path(path).stem] = fig
 
 
 #: the printed range is the axis only when our data span at least this fraction of it

@@ -61,7 +61,9 @@ def write_sensitivity(plan: Plan, claims: Mapping[str, Mapping[str, Any]], folde
     (folder / "SENSITIVITY.md").write_text("\n".join(lines) + "\n")
     if not rows or not cols:
         return
-    fig, ax = plt.subplots(figsize=(2.0 + 0.55 * len(cols), 1.2 + 0.26 * len(rows)))
+    label = max(len(r) for r in rows)
+    fig, ax = plt.subplots(figsize=(2.5 + 0.08 * label + 0.5 * len(cols),
+                                    2.4 + 0.26 * len(rows) + 0.07 * max(len(c) for c in cols)))
     ax.imshow(matrix, cmap=ListedColormap(["#d9534f", "#dddddd", "#5cb85c"]), vmin=0, vmax=2, aspect="auto")
     for i, cid in enumerate(rows):
         base = claims[cid]["status"]
