@@ -10,6 +10,7 @@ from __future__ import annotations
 import dataclasses
 import multiprocessing
 import os
+import signal
 import sys
 import time
 import traceback
@@ -115,11 +116,24 @@ def execute(plan: Plan, cache: ResultCache | None, jobs: int = 0, progress: Prog
             store(run, run_one(run, progress))
         return out
     context = multiprocessing.get_context("fork" if sys.platform.startswith("linux") else "spawn")
-    with ProcessPoolExecutor(max_workers=workers, mp_context=context) as pool:
+    pool = ProcessPoolExecutor(max_workers=workers, mp_context=context, initializer=_ignore_sigint)
+    try:
         futures: dict[Future[Result], Run] = {pool.submit(_child, _portable(run)): run for run in first}
         for future in as_completed(futures):
             store(futures[future], future.result())
+    except BaseException:
+        # Ctrl-C (or a failure here): stop the workers now rather than wait for their runs
+        for process in list(getattr(pool, "_processes", {}).values()):
+            process.terminate()
+        pool.shutdown(wait=False, cancel_futures=True)
+        raise
+    pool.shutdown()
     return out
+
+
+def _ignore_sigint() -> None:
+    """Workers leave Ctrl-C to the parent, which stops them (one line, no traceback per worker)."""
+    signal.signal(signal.SIGINT, signal.SIG_IGN)
 
 
 def _scope(plan: Plan, run: Run) -> str:

@@ -49,7 +49,7 @@ def test_experiment_overrides_then_command_line() -> None:
     assert planned["fig5"].cfg.integrator._target_.endswith("AdaptiveRK")
     assert planned["fig3"].cfg.integrator._target_.endswith("Euler")
     assert all(p.cfg.integrator.dt == 0.005 for p in planned.values() if p.kind == "simulate")
-    assert all(p.cfg.model.k == 1.0 for p in planned.values())
+    assert all(p.cfg.model.k == 1.0 for p in planned.values() if p.role == "experiment")
     assert planned["fig8"].cfg.sim.duration == 40.0
     swapped = make_plan(base, ["integrator=rk4"]).runs
     assert all(p.cfg.integrator._target_.endswith("RK4") for p in swapped.values())

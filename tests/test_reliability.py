@@ -381,7 +381,7 @@ def test_two_concurrent_partial_runs(tmp_path: Path) -> None:
     metrics = json.loads((tmp_path / "veldpaus1996" / "metrics.json").read_text())
     assert set(metrics["experiments"]) == {"fig3", "fig4"}
     assert sorted(metrics["figures"]) == ["fig3", "fig4"]
-    assert {p.name for p in (tmp_path / "veldpaus1996" / "data").iterdir()} >= {"fig3.csv", "fig4.csv"}
+    assert {p.name for p in (tmp_path / "veldpaus1996" / "data").iterdir()} >= {"fig3.csv.gz", "fig4.csv.gz"}
 
 
 # --------------------------------------------------------------------------------------------------
@@ -483,12 +483,12 @@ def test_non_numbers_in_untyped_keys_are_named(paper: str, override: str, key: s
 
     from repro.cli import CONF_DIR
     from repro.config.schema import register
-    from repro.runner import plan
+    from repro.plan import make_plan as plan
 
     register()
     with initialize_config_dir(str(CONF_DIR), version_base=None):
         cfg = compose(config_name="config", overrides=[f"paper={paper}", override])
-        first = next(iter(cfg.paper.experiments))
+        first = next(n for n, e in cfg.paper.experiments.items() if not e.abstract)
         cfg = compose(config_name="config", overrides=[f"paper={paper}", f"experiment={first}", override])
         with pytest.raises(UserError, match=key.replace(".", r"\.")):
             plan(cfg, [override])
@@ -524,7 +524,7 @@ import sys
 import repro.cli as cli
 def boom(*args, **kwargs):
     raise RuntimeError("boom: a bug")
-cli.plan = boom
+cli.make_plan = boom
 sys.argv = ["repro", *sys.argv[1:]]
 cli.main()
 """
@@ -628,12 +628,12 @@ def test_gather_rows_for_refused_crashed_and_killed_jobs(tmp_path: Path) -> None
 _SWEEP = """
 import sys
 import repro.cli as cli
-real = cli.plan
+real = cli.make_plan
 def plan(cfg, task):
     if float(cfg.model.k) == 5.0:
         raise RuntimeError("boom at k=5")
     return real(cfg, task)
-cli.plan = plan
+cli.make_plan = plan
 sys.argv = ["repro", *sys.argv[1:]]
 cli.main()
 """

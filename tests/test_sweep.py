@@ -17,7 +17,7 @@ def make_job(root: Path, num: int, k: float, value: float | None, status: str = 
         return
     folder = job / "results" / "veldpaus1996"
     folder.mkdir(parents=True)
-    metrics = {"c1": {"value": value, "status": "pass"}, "figures": ["fig3"],
+    metrics = {"claims": {"c1": {"value": value, "status": "pass"}}, "figures": ["fig3"],
                "experiments": {"fig3": {"status": status}}}
     (folder / "metrics.json").write_text(json.dumps(metrics))
 

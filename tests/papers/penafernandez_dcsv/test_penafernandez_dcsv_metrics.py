@@ -40,7 +40,7 @@ def test_printed_formula_is_zero_up_to_rounding() -> None:
     invertible J_b, so in floating point only rounding is left (far below the rates); NaN at q = 0."""
     import numpy as np
 
-    from repro.metrics.penafernandez_dcsv import printed_constraint_violation
+    from repro.papers.penafernandez_dcsv.metrics import printed_constraint_violation
     from repro.models.ur5_flexible import UR5Flexible
 
     model = UR5Flexible()
@@ -53,7 +53,7 @@ def test_printed_formula_is_zero_up_to_rounding() -> None:
 
 
 def test_printed_violation_max_skips_singular_samples_and_ratio() -> None:
-    from repro.metrics.penafernandez_dcsv import printed_violation_max, printed_violation_ratio
+    from repro.papers.penafernandez_dcsv.metrics import printed_violation_max, printed_violation_ratio
 
     regular = [0.3, -0.8, 1.2, -0.5, 0.9, 0.4, 0.3]
     rates = [0.5, -0.2, 0.7, 0.1, -0.3, 0.2, 0.5]
@@ -71,7 +71,7 @@ def test_printed_violation_max_skips_singular_samples_and_ratio() -> None:
 
 def test_printed_violation_reads_the_stored_precision() -> None:
     """The same value from a Result in memory and from its copy with 10 significant digits."""
-    from repro.metrics.penafernandez_dcsv import printed_violation_max
+    from repro.papers.penafernandez_dcsv.metrics import printed_violation_max
 
     q = [0.3, -0.8, 1e-4 + 1.234567890123e-13, -0.5, 0.9, 0.4, 0.3]
     rates = [0.5, -0.2, 0.7, 0.1, -0.3, 0.2, 0.5]

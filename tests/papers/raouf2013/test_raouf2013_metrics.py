@@ -25,7 +25,7 @@ def _run(name: str, e: list[float], diverged: float) -> Result:
 
 
 def test_tracking_lost_relative_to_the_reference_run() -> None:
-    from repro.metrics.raouf2013 import tracking_lost
+    from repro.papers.raouf2013.metrics import tracking_lost
     ref = _run("ref", [0.0, 1e-3, -2e-3], 0.0)
     args = {"reference": "ref", "signals": ["e_r1", "e_r2"], "factor": 10.0}
     assert tracking_lost({"ref": ref, "a": _run("a", [0.0, 5e-3, -1.9e-2], 0.0)}, experiment="a", **args) == 0.0
@@ -38,7 +38,7 @@ def test_tracking_lost_relative_to_the_reference_run() -> None:
 
 
 def test_tracking_bracket_needs_both_sides() -> None:
-    from repro.metrics.raouf2013 import tracking_bracket
+    from repro.papers.raouf2013.metrics import tracking_bracket
     ref = _run("ref", [0.0, 1e-3], 0.0)
     good, lost, diverged = _run("s", [0.0, 2e-3], 0.0), _run("u", [0.0, 0.3], 0.0), _run("u", [0.0], 1.0)
     args = {"stable": "s", "unstable": "u", "reference": "ref", "signals": ["e_r1"], "factor": 10.0}
