@@ -207,6 +207,8 @@ def usage() -> str:
         "  sim.duration=<s>              a shorter or longer simulation",
         "  results_dir=<dir>             where results/<key>/ is written (default results)",
         "  cache=false, cache_dir=<dir>  recompute everything; move the Result cache (.repro-cache)",
+        "  sensitivity=true              also every claim under each declared alternative reading",
+        "  jobs=<n>, max_samples=<n>     runs in parallel (0: one per core); the bound on sim.duration/dt",
         "  -m model.k=0.2,1,5            a sweep (Hydra multirun): sweep.csv and sweep.png per sweep",
         "  -m hydra/launcher=joblib      ... run its jobs in parallel (submitit_local, slurm: clusters)",
         "",
