@@ -50,6 +50,7 @@ the smallest integer satisfying the strict inequality.
 from __future__ import annotations
 
 import math
+from fractions import Fraction
 from collections.abc import Iterator, Mapping, Sequence
 from typing import Any
 
@@ -103,9 +104,15 @@ def num_variables(poly: Mapping[Sequence[int], Any]) -> int:
     return lengths.pop()
 
 
+def _coefficient(c: Any) -> Any:
+    """An exact coefficient (int or Fraction) as it is, anything else as a float."""
+    return c if isinstance(c, (int, Fraction)) and not isinstance(c, bool) else float(c)
+
+
 def _nonzero(poly: Mapping[Sequence[int], float]) -> Polynomial:
-    """Copy of ``poly`` with tuple keys and the exactly-zero terms dropped."""
-    return {tuple(int(a) for a in alpha): float(c) for alpha, c in poly.items() if c != 0.0}
+    """Copy of ``poly`` with tuple keys and the exactly-zero terms dropped (int and Fraction
+    coefficients stay exact, so that the whole Polya computation is exact for them)."""
+    return {tuple(int(a) for a in alpha): _coefficient(c) for alpha, c in poly.items() if c != 0}
 
 
 def degree(poly: Mapping[Sequence[int], float]) -> int:
@@ -163,7 +170,7 @@ def power_of_sum(n: int, N: int) -> Polynomial:
         ``{alpha: N!/alpha!}`` over all ``alpha`` with ``|alpha| = N`` (the
         multinomial theorem); the coefficients sum to ``n**N``.
     """
-    return {alpha: float(multinomial(alpha)) for alpha in compositions(N, n)}
+    return {alpha: multinomial(alpha) for alpha in compositions(N, n)}
 
 
 def multiply(p: Mapping[Sequence[int], float], q: Mapping[Sequence[int], float]) -> Polynomial:
@@ -175,8 +182,8 @@ def multiply(p: Mapping[Sequence[int], float], q: Mapping[Sequence[int], float])
     for a, ca in pp.items():
         for b, cb in qq.items():
             key = tuple(x + y for x, y in zip(a, b))
-            out[key] = out.get(key, 0.0) + ca * cb
-    return {k: v for k, v in out.items() if v != 0.0}
+            out[key] = out.get(key, 0) + ca * cb
+    return {k: v for k, v in out.items() if v != 0}
 
 
 def homogenize(poly: Mapping[Sequence[int], float], degree: int | None = None) -> Polynomial:
@@ -208,8 +215,8 @@ def homogenize(poly: Mapping[Sequence[int], float], degree: int | None = None) -
     for alpha, c in terms.items():
         for gamma, m in power_of_sum(n, d - sum(alpha)).items():
             key = tuple(a + g for a, g in zip(alpha, gamma))
-            out[key] = out.get(key, 0.0) + c * m
-    return {k: v for k, v in out.items() if v != 0.0}
+            out[key] = out.get(key, 0) + c * m
+    return {k: v for k, v in out.items() if v != 0}
 
 
 def _as_arrays(poly: Mapping[Sequence[int], float]) -> tuple[np.ndarray, np.ndarray]:
@@ -266,12 +273,15 @@ def polya_coefficients(poly: Mapping[Sequence[int], float], N: int) -> Polynomia
     h = homogenize(poly)
     d = degree(h) if h else degree(poly)
     prod = multiply(power_of_sum(n, N), h) if h else {}
-    return {beta: prod.get(beta, 0.0) for beta in compositions(N + d, n)}
+    return {beta: prod.get(beta, 0) for beta in compositions(N + d, n)}
 
 
 def _all_positive(coeffs: Mapping[Exponent, float], strict: bool, tol: float) -> bool:
-    vals = np.fromiter(coeffs.values(), dtype=float)
-    return bool(np.all(vals > tol)) if strict else bool(np.all(vals >= -tol))
+    """Every coefficient > tol (strict) or >= -tol, compared in the coefficients' own arithmetic (exact
+    for int and Fraction)."""
+    if strict:
+        return all(v > tol for v in coeffs.values())
+    return all(v >= -tol for v in coeffs.values())
 
 
 def polya_degree(
@@ -293,7 +303,11 @@ def polya_degree(
     max_degree : int
         Largest ``N`` tried.
     tol : float
-        Threshold for rounding errors (default 0: exact comparison).
+        Threshold for rounding errors (default 0). With int or Fraction coefficients the computation
+        and the comparison are exact, so the boundary case (a coefficient exactly zero at the least
+        degree) is decided exactly; with float coefficients it is decided in floating point, where
+        such a zero may come out as +-1e-16: give ``tol`` (say 1e-12 times the largest coefficient) or
+        Fractions.
 
     Returns
     -------
@@ -304,14 +318,14 @@ def polya_degree(
     """
     n = num_variables(poly)
     q = polya_coefficients(poly, 0)
-    linear = {tuple(int(i == j) for i in range(n)): 1.0 for j in range(n)}
+    linear = {tuple(int(i == j) for i in range(n)): 1 for j in range(n)}
     for N in range(max_degree + 1):
         if _all_positive(q, strict, tol):
             return N
         if N < max_degree:
             d_next = sum(next(iter(q))) + 1
             prod = multiply(q, linear)
-            q = {beta: prod.get(beta, 0.0) for beta in compositions(d_next, n)}
+            q = {beta: prod.get(beta, 0) for beta in compositions(d_next, n)}
     return None
 
 

@@ -319,3 +319,22 @@ def test_pruned_polya_constraints_keep_the_optimum() -> None:
         sizes.append(len(cons))
     assert sizes == [6, 2]
     assert_allclose(values[1], values[0], rtol=1e-7, atol=1e-8)
+
+
+def test_polya_degree_is_exact_for_fractions() -> None:
+    """x^2 - (9/5) x y + y^2: the least degree with non-negative coefficients is 17, where a coefficient
+    is exactly zero (so at 18 too); the strict certificate (all > 0) needs 19. With Fractions this is
+    decided exactly; in floating point the zero at 17 rounds below zero and only a tolerance finds 17."""
+    from fractions import Fraction
+
+    from repro.analysis.polya import polya_coefficients, polya_degree
+
+    p = {(2, 0): Fraction(1), (1, 1): Fraction(-9, 5), (0, 2): Fraction(1)}
+    assert polya_degree(p, strict=False, max_degree=40) == 17
+    assert polya_degree(p, strict=True, max_degree=40) == 19
+    coeffs = polya_coefficients(p, 17)
+    assert min(coeffs.values()) == 0 and all(isinstance(v, (int, Fraction)) for v in coeffs.values())
+    assert min(polya_coefficients(p, 16).values()) < 0
+    floats = {k: float(v) for k, v in p.items()}
+    assert polya_degree(floats, strict=False, max_degree=40) == 19  # the rounded zero
+    assert polya_degree(floats, strict=False, max_degree=40, tol=1e-9) == 17
