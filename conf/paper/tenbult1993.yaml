@@ -23,6 +23,99 @@ paper:
     Tenbult, E. (1993). Adaptive Computed Torque Computed Reference Control of a flexible
     RT-manipulator: theoretical analysis, simulations and experiments. WFW report 93.178, Eindhoven
     University of Technology.
+  # Unprinted or ambiguous inputs (DESIGN.md, "Assumptions"; issue 14). Each alternative is a set of
+  # overrides applied on top of every experiment; NOTES.md ("Controls, kinds and assumptions") lists which
+  # claims flip under which alternative.
+  assumptions:
+    trajectory:
+      text: >-
+        sec. 3.1: "The desired trajectory itself must be chosen smooth enough not to excite high frequency
+        dynamics. The desired trajectory for simulation purpose is: (3.3)"; the equation is lost in the
+        scan. Ch. 4 (4.2) uses q_sd = A_t sin(w_t t), q_ed = A_r sin(w_r t) with A_t = 0.1, A_r = 0.2,
+        w_t = 0.5, w_r = 0.1 on the hardware.
+      reading: "q_sd = 1 + 0.5 sin(t) [m], q_ed = 1.0 sin(t) [rad] (conf/trajectory/sinusoid.yaml)"
+      why: >-
+        Not chosen by criteria written beforehand: the frequency was selected among w = 2, 1.5 and 1 rad/s
+        by fig. 4's tracking-error axis (max |e| 0.0148, 0.012, 0.006 against 0.01) and by the +-200 input
+        axis of fig. 4 (NOTES.md, "Desired trajectory"), so fig4_error_within_axis is a check. Against the
+        other printed axes, measured after the fact (NOTES.md): |M| peaks at 110 and 199 against the +-100
+        axes of figs. 12 and 8, e_ru starts at 1.05 against the +-0.5 axes of figs. 6, 8 and 12, and p^4
+        reaches 186 against fig. 16's estimate axis (40) with the saturation alone. A trajectory chosen by
+        those criteria first (issue 16) is not done yet; the alternatives are the candidates measured.
+      alternatives:
+        w2: [trajectory.w_s=2.0, trajectory.w_e=2.0]
+        half_amplitude: [trajectory.A_s=0.25, trajectory.A_e=0.5]
+        w07: [trajectory.w_s=0.7, trajectory.w_e=0.7]
+        ch4_form: [trajectory.A_s=0.1, trajectory.w_s=0.5, trajectory.A_e=0.2, trajectory.w_e=0.1]
+    run_length:
+      text: >-
+        fig. 4 (and 6, 8, 14, 16): the time axes of the e_r and u panels read "0 15 10 115 20" (0-20 s),
+        those of the tracking-error and estimate panels "0 150" (0-50 s with a stray "1", or 0-15-0).
+        Figs. 5, 7, 9, 11, 13 print "40 50" and are run for 50 s.
+      reading: "20 s for the runs without initial errors (figs. 4, 6, 8, 12, 14-17), 50 s for the large-initial-error runs and fig. 10"
+      why: >-
+        The readable "0 15 10 115 20" (0 5 10 15 20) of two panels was taken for the whole figure when the
+        experiments were written; the "0 150" of the other two panels is as readable as 0-50 s (the brief
+        and the review read it so). Declared, not re-chosen: both readings are defensible.
+      alternatives:
+        panel_50s: [sim.duration=50.0]
+    large_initial_errors:
+      text: >-
+        captions of figs. 5, 7, 9, 13: "e^T(0) = [4 2], e'^T(0) = [0 1]"; sec. 3.2: "e^T(0) = [SA 2A]"
+        (unreadable); the sign convention of e is not visible in the captions; the motor's initial state
+        is not printed.
+      reading: "e = q_d - q, e(0) = [4 m, 2 rad], e'(0) = [0, 1]: q(0) = [-3, -2, -2], q'(0) = [0.5, 0, 0] (motor at q_e, spring relaxed, at rest)"
+      why: >-
+        Chosen from the caption as printed and fig. 7's tracking-error axis (-5 .. 10 holds an initial
+        error of 4), before the claims were written (NOTES.md, "Initial conditions"). e = q_d - q is the
+        brief's and (2.4)'s convention.
+      alternatives:
+        other_sign: ["sim.q0=[5.0,2.0,2.0]", "sim.qd0=[0.5,2.0,0.0]"]
+    elastic_reference:
+      text: >-
+        (2.32)-(2.34) (component form of the CTCRC law): the elastic link's reference position q_er is not
+        legible; the law needs q_er in the spring term k (q_er - q_ur).
+      reading: "q_er = integral of q_er' from q_ed(0) (controller state), which makes V' = -e_r' K_r e_r exact"
+      why: >-
+        Chosen from the Lyapunov function (2.12) and its derivative (the stability proof the text gives),
+        before the claims were written (NOTES.md, "Controller"); q_er = q_ed is the other reading a
+        reader could take from the figures' definitions of the errors.
+      alternatives:
+        desired: [controller.elastic_reference=desired]
+    composite_gain:
+      text: >-
+        sec. 3.2.2, captions of figs. 8, 9: "r=1" for the composite runs against "r=10" for the direct
+        ones; the text lowers Gamma "in order to avoid numerical difficulties, which are caused by the
+        extreme value of the derivative" of p^(4), and says "the smoother behaviour could be ascribed to
+        the lower adaptation gain".
+      reading: "Gamma = 1 for composite, 10 for direct, as printed"
+      why: >-
+        The printed gains. The text's reason for the lower gain is its explicit integrator, which LSODA
+        does not share, so the comparison at equal gains is an equally defensible reading of "almost
+        identical circumstances" (issue 16). The override is global: equal_gain_10 also raises fig. 15's
+        printed Gamma = 1 to 10, equal_gain_1 lowers every direct run's Gamma to 1; only the composite
+        claims' rows are about this assumption.
+      alternatives:
+        equal_gain_10: ["controller.Gamma=[10.0,10.0,10.0,10.0]"]
+        equal_gain_1: ["controller.Gamma=[1.0,1.0,1.0,1.0]"]
+    friction_regularisation:
+      text: >-
+        sec. 3.2.5, fig. 17: "M_f = [.5 .5 .5]", an additive disturbance "M_f sign(q')" in the plant.
+      reading: "0.5 tanh(q_i'/1e-3) on each of q_s, q_e, q_u (plant.friction_velocity = 1e-3)"
+      why: >-
+        sign() regularised so the ODE stays Lipschitz for the adaptive integrator; the scale 1e-3 m/s,
+        rad/s is small against the trajectory's velocities (0.5-1), chosen before the claims were written.
+      alternatives:
+        sharper: [plant.friction_velocity=1.0e-4]
+    noise_sampling:
+      text: >-
+        sec. 3.2.5: "x_i' = x_i + V_w rand(normal)", V_w = 0.001; no sampling interval or seed is printed.
+      reading: "one standard-normal sample per entry of [q, q'] every 0.01 s (the controller's sample time), seed 1"
+      why: >-
+        The controller of the discrete-time runs samples at 0.01 s; a new sample per controller call is
+        the natural reading. Seed 1 is the first; seeds 2-5 are run beside it (fig16_seed2..5).
+      alternatives:
+        per_5ms: [plant.noise_dt=0.005]
   experiments:
     fig1:
       description: non-adaptive error system (2.9) (exact parameters), constant Lambda = 20, large initial errors, 20 s

@@ -1,16 +1,20 @@
 # Checkable statements of Tenbult (1993), chapter 3 (simulations) and chapter 4 (hardware, not
-# reproducible). Tolerances are stated with their reading in NOTES.md ("Claims"), never widened to pass.
+# reproducible). Tolerances are the paper's printed evidence (axis, number, word), read in each claim's
+# note and in NOTES.md ("Claims", "Controls, kinds and assumptions"), never widened to pass. Each
+# reproduction claim has negative controls: plausible wrong readings under which it must fail; the
+# unprinted inputs are declared in conf/paper/tenbult1993.yaml (paper.assumptions).
 - id: fig4_error_within_axis
   figure: fig4
   experiments: [fig4]
+  kind: check
   statement: "with e(0) = 0 and direct adaptation, the tracking errors stay within the fig. 4 axis (1e-2)"
   metric: max_abs
   args: {experiment: fig4, signals: [e_s, e_e]}
   paper: 0.01
   unit: "m, rad"
-  tolerance: {range: [0.0, 0.01]}
+  tolerance: {range: [0.001, 0.01]}
   source: sec. 3.2.1, fig. 4
-  note: "norm of [e_s, e_e] over the whole run"
+  note: "check, not evidence: the desired trajectory (assumption trajectory) was selected among w = 2, 1.5, 1 rad/s by this very axis (NOTES.md, 'Desired trajectory'). Norm of [e_s, e_e] over the whole run, two-sided to the order of magnitude of the axis"
 - id: fig6_error_within_axis
   figure: fig6
   experiments: [fig6]
@@ -19,74 +23,97 @@
   args: {experiment: fig6, signals: [e_s, e_e]}
   paper: 0.02
   unit: "m, rad"
-  tolerance: {range: [0.0, 0.02]}
+  tolerance: {range: [0.002, 0.02]}
   source: sec. 3.2.1, fig. 6
+  note: "max ||[e_s, e_e]|| over the run; the printed axis +-0.02 bounds the size to an order of magnitude, so [0.002, 0.02] (was [0, 0.02])"
+  controls:
+    - id: p0_true
+      overrides: ["controller.p0=[3.0,3.0,15.0,5.0]"]
+      why: "the caption's garbled 'Q(O)=Q' read as p^(0) = p (the true parameters) instead of p^(0) = 0"
+    - id: gamma_1
+      overrides: ["controller.Gamma=[1.0,1.0,1.0,1.0]"]
+      why: "the caption's 'r=10' read as Gamma = 1 (the composite runs' gain)"
 - id: fig6_p3_plus_p4
   figure: fig6
   experiments: [fig6]
   statement: "the total constant inertia (p(3) + p(4) = 20) is estimated correctly"
-  metric: final_mean
-  args: {experiment: fig6, signals: [p3_hat, p4_hat], t_min: 15.0}
+  metric: tail_mean
+  args: {experiment: fig6, signals: [p3_hat, p4_hat], last: 5.0}
   paper: 20.0
   unit: kg m^2
   tolerance: {rel: 0.05}
   source: sec. 3.2.1, fig. 6
-  note: "mean of p^3 + p^4 over 15-20 s. Fails: on the chosen (slow, w = 1 rad/s) trajectory the direct estimates have not converged in 20 s (p^3 = 5.5); after 50 s with large initial errors p^3 + p^4 = 19.2-19.7 for every k of the sweep (sweep_k; 19.4 at k = 1e4), and with the faster w = 2 trajectory fig. 6 gave 19.84 at 20 s (NOTES.md)"
+  note: "mean of p^3 + p^4 over the last 5 s of the run (was: over 15-20 s, the same window for a 20 s run; the new metric follows the run length of assumption run_length). Fails at 20 s: not converged on the chosen slow trajectory (p^3 = 4.8); see the sensitivity rows for run_length/panel_50s and trajectory"
+  controls:
+    - id: gamma_1
+      overrides: ["controller.Gamma=[1.0,1.0,1.0,1.0]"]
+      why: "the caption's 'r=10' read as Gamma = 1: a tenfold slower adaptation"
 - id: fig6_p4_not_identified
-  figure: fig6
-  experiments: [fig6]
+  figure: fig7
+  experiments: [fig7]
   statement: "a large spring constant k results in the impossibility to estimate the true motor rotor inertia p(4)"
-  metric: final_relative_error
-  args: {experiment: fig6, signal: p4_hat, "true": 5.0, t_min: 15.0}
-  paper: "> 0"
+  metric: tail_relative_error
+  args: {experiment: fig7, signal: p4_hat, "true": 5.0, last: 10.0}
+  paper: "> 0.1"
   unit: "-"
   tolerance: {range: [0.1, null]}
-  source: sec. 3.2.1, fig. 6
-  note: "relative error of the settled p4 estimate; >= 10 % counts as not identified"
+  source: sec. 3.2.1, figs. 6 and 7
+  note: "relative error of p^4 over the last 10 s of the k = 1e4 run with large initial errors (fig. 7, 50 s), where p^1, p^2 (2.8, 2.7 vs 3) and p^3 + p^4 (19.4 vs 20) are identified, so p^4 alone is not (was: on fig. 6 at 20 s, where p^1..p^3 are not identified either, a hollow pass). >= 10 % counts as not identified; the control k = 10 (fig. 5) identifies p^4 to 8 %"
+  controls:
+    - id: k_10
+      overrides: [model.k=10.0]
+      why: "'k=10.000' read with a decimal point (k = 10, the stiffness of fig. 5): a soft transmission, where p4 is identified"
+    - id: k_100
+      overrides: [model.k=100.0]
+      why: "'k=lOOOO' with two characters lost (k = 100)"
 - id: error_range_independent_of_k
   figure: sweep_k
-  experiments: [fig7, fig5]
-  statement: "the range in which the resulting position errors fluctuate is independent of the magnitude of the stiffness k (fig. 5 vs fig. 7)"
-  metric: ratio_of_max_abs
-  args: {numerator: fig7, denominator: fig5, signals: [e_s, e_e], t_min: 40.0}
+  experiments: [fig5, sweep_k100, sweep_k1000, fig7, sweep_k100000]
+  statement: "k is varied from 10 to 1e5: the range in which the resulting position errors fluctuate is independent of the magnitude of the stiffness k (fig. 5 vs fig. 7)"
+  metric: max_abs_spread
+  args: {experiments: [fig5, sweep_k100, sweep_k1000, fig7, sweep_k100000], signals: [e_s, e_e], t_min: 40.0}
   paper: 1.0
   unit: "-"
-  tolerance: {range: [0.1, 10.0]}
+  tolerance: {range: [1.0, 10.0]}
   source: sec. 3.2.1, figs. 5 and 7
-  note: "max |e| over 40-50 s at k = 1e4 over that at k = 10; 'independent' read as the same order of magnitude"
-- id: error_range_independent_of_k_1e5
-  figure: sweep_k
-  experiments: [sweep_k100000, fig5]
-  statement: "k is varied from 10 to 1e5: the error range does not depend on k"
-  metric: ratio_of_max_abs
-  args: {numerator: sweep_k100000, denominator: fig5, signals: [e_s, e_e], t_min: 40.0}
-  paper: 1.0
-  unit: "-"
-  tolerance: {range: [0.1, 10.0]}
-  source: sec. 3.2.1
-  note: "max |e| over 40-50 s at k = 1e5 over that at k = 10 (the sweep_k figure's caption lists every k)"
+  note: "largest over smallest max ||e|| over 40-50 s across the five k of the sweep; 'independent' read as the same order of magnitude (within a factor 10, a reading fixed before the runs, NOTES 'Claims'). Merges error_range_independent_of_k (k = 1e4 over k = 10, 1.94) and error_range_independent_of_k_1e5 (k = 1e5 over k = 10, 1.23): one statement, one claim"
+  controls:
+    - id: adaptation_off
+      overrides: [controller.adaptation=none]
+      why: "the non-adaptive CTCRC with the printed p^(0) = 0 held (sec. 3.2.1 adapts; a reader could take the k study for the law (2.5) alone)"
 - id: fig5_error_after_transient
   figure: fig5
   experiments: [fig5]
-  statement: "large initial errors, Lambda(t): after the transient the tracking errors are small (within the fig. 4 axis, 1e-2)"
+  statement: "large initial errors, Lambda(t): after the transient the tracking errors are small"
   metric: max_abs
   args: {experiment: fig5, signals: [e_s, e_e], t_min: 40.0}
-  paper: 0.01
+  paper: "1e-4 .. 1e-3"
   unit: "m, rad"
-  tolerance: {range: [0.0, 0.01]}
-  source: sec. 3.2.1, fig. 5
-  note: "max |e| over 40-50 s; the fig. 4 axis taken as the bound (fig. 5's own late-time axis is unreadable). Per job of a k sweep (experiment=fig5 model.k=...) this is the error after the transient"
+  tolerance: {range: [1.0e-4, 1.0e-3]}
+  source: sec. 3.2.1, figs. 5 and 7 (40-50 s zoom panels)
+  note: "max ||e|| over 40-50 s, the window of the zoom panels. Was [0, 0.01] (fig. 4's axis, ~35x the value). The zoom panels' axes are printed with their exponent lost (fig. 7: '10 x10-''); read as of order 1e-3 (the review's reading, 1e-3 and 2e-4), so [1e-4, 1e-3]"
+  controls:
+    - id: p0_true
+      overrides: ["controller.p0=[3.0,3.0,15.0,5.0]"]
+      why: "the caption's 'Q(O)=Q' read as p^(0) = p (the true parameters)"
+    - id: gamma_1
+      overrides: ["controller.Gamma=[1.0,1.0,1.0,1.0]"]
+      why: "the caption's 'r=10' read as Gamma = 1"
 - id: fig5_p3_plus_p4
   figure: fig5
   experiments: [fig5]
   statement: "the total constant inertia p(3) + p(4) = 20 is estimated correctly"
-  metric: final_mean
-  args: {experiment: fig5, signals: [p3_hat, p4_hat], t_min: 40.0}
+  metric: tail_mean
+  args: {experiment: fig5, signals: [p3_hat, p4_hat], last: 10.0}
   paper: 20.0
   unit: kg m^2
   tolerance: {rel: 0.05}
   source: sec. 3.2.1 (stated for fig. 6, k = 1e4; checked here at k = 10 and, in a sweep, per k)
-  note: "mean of p^3 + p^4 over 40-50 s"
+  note: "mean of p^3 + p^4 over the last 10 s (40-50 s), as before"
+  controls:
+    - id: gamma_1
+      overrides: ["controller.Gamma=[1.0,1.0,1.0,1.0]"]
+      why: "the caption's 'r=10' read as Gamma = 1: a tenfold slower adaptation"
 - id: fig8_error_within_axis
   figure: fig8
   experiments: [fig8]
@@ -95,52 +122,61 @@
   args: {experiment: fig8, signals: [e_s, e_e]}
   paper: 0.01
   unit: "m, rad"
-  tolerance: {range: [0.0, 0.01]}
+  tolerance: {range: [0.001, 0.01]}
   source: sec. 3.2.2, fig. 8
-  note: "Fails by 7 %: the maximum (0.0107) is in the first second, while p^ moves from 0; after 5 s max |e| = 0.0049"
-- id: composite_smoother_no_initial_errors
+  note: "max ||e|| over the run, two-sided to the order of magnitude of the axis (was [0, 0.01]). Fails by 7 %: the maximum (0.0107) is in the first second, while p^ moves from 0; after 5 s max |e| = 0.0049; see the trajectory row of the sensitivity"
+  controls:
+    - id: p0_true
+      overrides: ["controller.p0=[3.0,3.0,15.0,5.0]"]
+      why: "the caption's 'Q(O)=Q' read as p^(0) = p (the true parameters)"
+    - id: direct_law
+      overrides: [controller.adaptation=direct]
+      why: "the direct law (2.19) at the printed composite gain Gamma = 1"
+- id: composite_smoother
+  figure: fig10
+  experiments: [fig10_composite, fig10_direct, fig9, fig5]
+  statement: "both figures (10 and 11) show that composite adaptation results in a smoother behaviour of the parameter vector"
+  metric: max_estimate_variation_ratio
+  args: {pairs: [[fig10_composite, fig10_direct], [fig9, fig5]]}
+  paper: "< 1"
+  unit: "-"
+  tolerance: {range: [0.0, 1.0]}
+  source: sec. 3.2.2, figs. 10 and 11
+  note: "the larger of the two ratios of total variation of p^1..p^4 over 0-50 s, composite (Gamma = 1) over direct (Gamma = 10), without (fig. 10: 0.90) and with large initial errors (fig. 11: 0.146). Merges composite_smoother_no_initial_errors and composite_smoother_large_errors (one sentence of the text, one claim). WEAK: at the printed gains the direct law at the composite's Gamma = 1 is smoother still (0.25 and 0.11), so this ratio cannot tell the law from the tenfold lower gain (the text's own caveat); the law's evidence is the composite_gain rows of the sensitivity (equal gains)"
+  controls:
+    - id: direct_law
+      overrides: [controller.adaptation=direct]
+      why: "the direct law (2.19) in the composite runs, at their printed gain Gamma = 1: is the smoothness the law's or the lower gain's (the text: 'could be ascribed to the lower adaptation gain')?"
+- id: composite_closer_to_true_no_initial_errors
   figure: fig10
   experiments: [fig10_composite, fig10_direct]
-  statement: "composite adaptation results in a smoother behaviour of the parameter vector (no initial errors)"
-  metric: estimate_variation_ratio
-  args: {numerator: fig10_composite, denominator: fig10_direct}
+  statement: "composite adaptation gives faster parameter convergence (no initial errors): closer to the true parameters at 50 s"
+  metric: estimate_error_ratio
+  args: {numerator: fig10_composite, denominator: fig10_direct, "true": [3.0, 3.0, 15.0, 5.0], at: 50.0}
   paper: "< 1"
   unit: "-"
   tolerance: {range: [0.0, 1.0]}
   source: sec. 3.2.2, fig. 10
-  note: "total variation of p^1..p^4 over 0-50 s, composite over direct"
-- id: composite_faster_no_initial_errors
-  figure: fig10
-  experiments: [fig10_composite, fig10_direct]
-  statement: "composite adaptation gives faster parameter convergence (no initial errors)"
-  metric: settling_time_ratio
-  args: {numerator: fig10_composite, denominator: fig10_direct}
-  paper: "< 1"
-  unit: "-"
-  tolerance: {range: [0.0, 1.0]}
-  source: sec. 3.2.2, fig. 10
-  note: "time after which ||p^(t) - p^(50 s)|| stays below 5 % of ||p^(50 s)||, composite over direct"
-- id: composite_smoother_large_errors
+  note: "||p^(50 s) - p||, composite over direct. Replaces composite_faster_no_initial_errors (time to within 5 % of the run's own final estimate: a self-referential measure of convergence that a run converging to the wrong value passes)"
+  controls:
+    - id: direct_law
+      overrides: [controller.adaptation=direct]
+      why: "the direct law (2.19) in the composite run at its printed gain Gamma = 1"
+- id: composite_to_true_faster_large_errors
   figure: fig11
   experiments: [fig9, fig5]
-  statement: "composite adaptation results in a smoother behaviour of the parameter vector (large initial errors)"
-  metric: estimate_variation_ratio
-  args: {numerator: fig9, denominator: fig5}
+  statement: "composite adaptation gives faster parameter convergence (to the true parameters, large initial errors)"
+  metric: settling_time_ratio
+  args: {numerator: fig9, denominator: fig5, "true": [3.0, 3.0, 15.0, 5.0]}
   paper: "< 1"
   unit: "-"
   tolerance: {range: [0.0, 1.0]}
   source: sec. 3.2.2, fig. 11
-- id: composite_faster_large_errors
-  figure: fig11
-  experiments: [fig9, fig5]
-  statement: "composite adaptation gives faster parameter convergence (large initial errors)"
-  metric: settling_time_ratio
-  args: {numerator: fig9, denominator: fig5}
-  paper: "< 1"
-  unit: "-"
-  tolerance: {range: [0.0, 1.0]}
-  source: sec. 3.2.2, fig. 11
-  note: "time to within 5 % of the run's own final estimate, composite over direct. Fails narrowly: the composite p^3 still creeps up at the tenfold lower gain (fig. 11)"
+  note: "time after which ||p^(t) - p|| stays below 5 % of ||p||, composite over direct. Replaces composite_faster_large_errors (settling to the run's own final value, self-referential). Fails at the printed gains (Gamma_comp = 0.1 Gamma_direct): the composite p^3 creeps to 15 more slowly; see assumption composite_gain for equal gains"
+  controls:
+    - id: direct_law
+      overrides: [controller.adaptation=direct]
+      why: "the direct law (2.19) in the composite run at its printed gain Gamma = 1"
 - id: weak_matches_analytical
   figure: fig12
   experiments: [fig12, fig12_analytical]
@@ -152,80 +188,97 @@
   tolerance: {range: [0.5, 2.0]}
   source: sec. 3.2.3, fig. 12
   note: "max |e| with a = 100 over that with the analytical derivatives (same Lambda = 20, K_r, Gamma)"
+  controls:
+    - id: a_10
+      overrides: [controller.a_weak=10.0]
+      why: "'a = 100' with a lost digit (a = 10): a break frequency below the motor's dynamics"
+    - id: a_1
+      overrides: [controller.a_weak=1.0]
+      why: "a = 1 rad/s, a filter someone might use to suppress noise"
 - id: discrete_time_slight_degradation
   figure: fig14
   experiments: [fig14, fig12_analytical]
   statement: "the effect of discontinuity (ZOH, dt = 0.01) results in a slight performance reduction"
   metric: ratio_of_max_abs
   args: {numerator: fig14, denominator: fig12_analytical, signals: [e_s, e_e]}
-  paper: "slight (<= 4)"
+  paper: "slight: 1 .. 4"
   unit: "-"
-  tolerance: {range: [0.0, 4.0]}
+  tolerance: {range: [1.0, 4.0]}
   source: sec. 3.2.4, fig. 14
-  note: "max |e| sampled over continuous, same gains; 4 = the ratio of the printed error axes (fig. 14 0.04, fig. 12 0.02 ... fig. 4 0.01) taken as the bound of 'slight'. The lower bound 1 of a first reading was dropped after a run gave 0.98 (no measurable degradation at dt = 0.01 on this trajectory); 'only slightly' bounds from above (NOTES.md)"
+  note: "max |e| sampled over continuous, same gains, in [1, 4]: a reduction (> 1) that is slight (<= 4, the ratio of the printed error axes, fig. 14 0.04 over fig. 12 0.02 ... fig. 4 0.01). The lower bound 1 of the first reading is restored (it had been dropped after a run gave 0.98): the paper's slight reduction is not reproduced at dt = 0.01 on this trajectory"
+  controls:
+    - id: dt_0_02
+      overrides: [integrator.dt=0.02]
+      why: "'dt = 0.01' read as 0.02 (a hold twice as long; the text bounds the held interval by a maximum)"
 - id: lagrange_fairly_bad
   figure: fig15
   experiments: [fig15]
   statement: "discrete time with Lagrange O(h^2) differentiation (k = 1000): a fairly bad performance, within the fig. 15 axis (0.1)"
   metric: max_abs
   args: {experiment: fig15, signals: [e_s, e_e]}
-  paper: 0.1
+  paper: "0.01 .. 0.1"
   unit: "m, rad"
-  tolerance: {range: [0.0, 0.1]}
+  tolerance: {range: [0.01, 0.1]}
   source: sec. 3.2.4, fig. 15
-- id: composite_closer_to_true_no_initial_errors
-  figure: fig10
-  experiments: [fig10_composite, fig10_direct]
-  statement: "composite adaptation gives faster parameter convergence (no initial errors): closer to the true parameters at 50 s"
-  metric: estimate_error_ratio
-  args: {numerator: fig10_composite, denominator: fig10_direct, "true": [3.0, 3.0, 15.0, 5.0], at: 50.0}
-  paper: "< 1"
-  unit: "-"
-  tolerance: {range: [0.0, 1.0]}
-  source: sec. 3.2.2, fig. 10
-  note: "||p^(50 s) - p||, composite over direct (neither run gets within 5 % of p in 50 s on this slow trajectory, so the settling time to p is not defined here)"
-- id: composite_to_true_faster_large_errors
-  figure: fig11
-  experiments: [fig9, fig5]
-  statement: "composite adaptation gives faster parameter convergence (to the true parameters, large initial errors)"
-  metric: settling_time_ratio
-  args: {numerator: fig9, denominator: fig5, "true": [3.0, 3.0, 15.0, 5.0]}
-  paper: "< 1"
-  unit: "-"
-  tolerance: {range: [0.0, 1.0]}
-  source: sec. 3.2.2, fig. 11
-  note: "time after which ||p^(t) - p|| stays below 5 % of ||p||, composite over direct. Fails: with Gamma_comp = 0.1 Gamma_direct the composite p^3 creeps to 15 more slowly than the direct one (fig. 11), although far more smoothly (total variation 0.14 of direct); the text itself notes the smoothness 'could be ascribed to the lower adaptation gain'"
+  note: "max ||e|| over the run; 'fairly bad' within the printed axis 0.1, two-sided to its order of magnitude (was [0, 0.1]: a perfect controller passed)"
+  controls:
+    - id: analytical
+      overrides: [controller.derivatives=analytical]
+      why: "the analytical q_ur', q_ur'' of the discrete-time runs (fig. 14): the text ascribes the bad performance to the O(h^2) imprecision"
+    - id: k_10
+      overrides: [model.k=10.0]
+      why: "k = 10 of the other figures: the text says k was raised to 1000 'in order to obtain a stable behaviour'"
 - id: noise_robust
   figure: fig16_noise
   experiments: [fig16_noise]
   statement: "the robustness against measurement noise is good: errors within the fig. 16 axis (0.04)"
   metric: max_abs
   args: {experiment: fig16_noise, signals: [e_s, e_e]}
-  paper: 0.04
+  paper: "0.004 .. 0.04"
   unit: "m, rad"
-  tolerance: {range: [0.0, 0.04]}
+  tolerance: {range: [0.004, 0.04]}
   source: sec. 3.2.5, fig. 16
+  note: "max ||e||, two-sided to the order of magnitude of the printed axis (was [0, 0.04])"
+  controls:
+    - id: p0_true
+      overrides: ["controller.p0=[3.0,3.0,15.0,5.0]"]
+      why: "the caption's garbled 'Q(O)=Q' read as p^(0) = p (the true parameters) instead of p^(0) = 0"
 - id: saturation_robust
   figure: fig16_saturation
   experiments: [fig16_saturation]
   statement: "the robustness against actuator saturation is good: errors within the fig. 16 axis (0.04)"
   metric: max_abs
   args: {experiment: fig16_saturation, signals: [e_s, e_e]}
-  paper: 0.04
+  paper: "0.004 .. 0.04"
   unit: "m, rad"
-  tolerance: {range: [0.0, 0.04]}
+  tolerance: {range: [0.004, 0.04]}
   source: sec. 3.2.5, fig. 16
-- id: noise_saturation_robust
-  figure: fig16
-  experiments: [fig16]
-  statement: "the robustness against measurement noise and actuator saturation is good: errors within the fig. 16 axis (0.04)"
-  metric: max_abs
-  args: {experiment: fig16, signals: [e_s, e_e]}
-  paper: 0.04
-  unit: "m, rad"
-  tolerance: {range: [0.0, 0.04]}
-  source: sec. 3.2.5, fig. 16
-  note: "Fails: with the noise realisation of record (seed 1) noise and saturation together diverge at about 7.2 s: the e_ru that the 50 N m limit leaves open times the noise-amplified analytical q_ur'' pumps p^4 (p^4' = Gamma_4 q_ur'' e_ru); from 5 s on M stays on its limit and p^4 runs away (-6e5). Each effect alone is robust (noise_robust, saturation_robust), seeds 2-5 stay within the axis (noise_saturation_robust_realisations), and the continuous-time reading diverges as well with RK45 (NOTES.md, fig. 16). The start p^(0) = 0 is the caption's; the text warns that |u_sat| 'is bounded by a minimum in order to avoid an unacceptable system behaviour'"
+  note: "max ||e||, two-sided to the order of magnitude of the printed axis (was [0, 0.04])"
+  controls:
+    - id: p0_true
+      overrides: ["controller.p0=[3.0,3.0,15.0,5.0]"]
+      why: "the caption's garbled 'Q(O)=Q' read as p^(0) = p (the true parameters) instead of p^(0) = 0"
+    - id: saturation_x10
+      overrides: ["plant.saturation=[100.0,500.0]"]
+      why: "'u^T = [10 50]' with a lost zero each (|F| <= 100 N, |M| <= 500 N m): a limit the run never reaches"
+- id: saturation_estimates_within_axis
+  figure: fig16_saturation
+  experiments: [fig16_saturation]
+  statement: "robustness against actuator saturation: the estimates stay within the fig. 16 estimate axis (-20 .. 40)"
+  metric: peak_abs
+  args: {experiment: fig16_saturation, signals: [p1_hat, p2_hat, p3_hat, p4_hat]}
+  paper: "4 .. 40"
+  unit: "-"
+  tolerance: {range: [4.0, 40.0]}
+  source: sec. 3.2.5, fig. 16 (estimate panel)
+  note: "new (issue 16): the largest |p^_i| over the run against the printed estimate axis. Fails: the start from p^(0) = 0 holds M on its 50 N m limit in the first second and p^4 = Gamma_4 q_ur'' e_ru winds up to 186 at 0.64 s (true 5); see the trajectory rows of the sensitivity"
+  controls:
+    - id: p0_true
+      overrides: ["controller.p0=[3.0,3.0,15.0,5.0]"]
+      why: "the caption's garbled 'Q(O)=Q' read as p^(0) = p (the true parameters) instead of p^(0) = 0"
+    - id: saturation_x10
+      overrides: ["plant.saturation=[100.0,500.0]"]
+      why: "'u^T = [10 50]' with a lost zero each (|F| <= 100 N, |M| <= 500 N m): a limit the run never reaches"
 - id: noise_saturation_robust_realisations
   figure: fig16
   experiments: [fig16, fig16_seed2, fig16_seed3, fig16_seed4, fig16_seed5]
@@ -236,10 +289,36 @@
   unit: "-"
   tolerance: {range: [1.0, 1.0]}
   source: sec. 3.2.5, fig. 16
-  note: "fraction of five noise realisations (seeds 1-5, fixed before the runs as the first five) that run to the end with ||e|| <= 0.04. Fails: the run of record (seed 1) diverges; seeds 2-5 stay within the axis (max ||e|| about 0.02), but in every realisation p^4 is pumped to 150-230 at 0.64 s (true 5, the paper's axis 40; 186 with the saturation alone) while the start from p^(0) = 0 holds M on its limit, so the combination is marginal on this trajectory (NOTES.md, fig. 16)"
+  note: "fraction of five noise realisations (seeds 1-5, fixed before the runs as the first five) that run to the end with ||e|| <= 0.04. Merges noise_saturation_robust (the run of record, seed 1, one of the five: the same statement). Fails: seed 1 diverges at about 7.2 s; seeds 2-5 stay within the axis (max ||e|| about 0.02), but in every realisation p^4 is pumped to 150-230 at 0.64 s while M sits on its limit: marginal on this trajectory, and whether it is the paper's or the reconstruction's is in the trajectory rows of the sensitivity (NOTES.md, fig. 16)"
+  controls:
+    - id: p0_true
+      overrides: ["controller.p0=[3.0,3.0,15.0,5.0]"]
+      why: "the caption's garbled 'Q(O)=Q' read as p^(0) = p (the true parameters) instead of p^(0) = 0"
+    - id: saturation_x10
+      overrides: ["plant.saturation=[100.0,500.0]"]
+      why: "'u^T = [10 50]' with a lost zero each (|F| <= 100 N, |M| <= 500 N m): a limit the run never reaches"
+- id: friction_robust
+  figure: fig17
+  experiments: [fig17]
+  statement: "though global stability can't be ensured, the robustness properties for structured uncertainties (Coulomb friction in the plant, not in the controller) are good: errors within the fig. 17 axis (0.02)"
+  metric: max_abs
+  args: {experiment: fig17, signals: [e_s, e_e]}
+  paper: "0.002 .. 0.02"
+  unit: "m, rad"
+  tolerance: {range: [0.002, 0.02]}
+  source: sec. 3.2.5, fig. 17
+  note: "new (issue 14: the fig. 17 claim that can fail): max ||e|| over the run against the printed axis +-0.02, two-sided to its order of magnitude"
+  controls:
+    - id: p0_true
+      overrides: ["controller.p0=[3.0,3.0,15.0,5.0]"]
+      why: "the caption's garbled 'Q(O)=Q' read as p^(0) = p (the true parameters) instead of p^(0) = 0"
+    - id: friction_5
+      overrides: ["plant.coulomb=[5.0,5.0,5.0]"]
+      why: "'M_f = [.5 .5 .5]' with the dots lost: 5 N, 5 N m on each coordinate"
 - id: friction_estimates_do_not_settle
   figure: fig17
   experiments: [fig17, fig12_analytical]
+  kind: check
   statement: "with Coulomb friction in the plant (not in the controller) the estimated parameters do not settle to constants"
   metric: estimate_variation_ratio
   args: {numerator: fig17, denominator: fig12_analytical, t_min: 10.0}
@@ -247,7 +326,7 @@
   unit: "-"
   tolerance: {range: [1.0, null]}
   source: sec. 3.2.5 and ch. 4 ("if the estimates fluctuate ... structured uncertainties such as Coulomb friction")
-  note: "total variation of p^ over 10-20 s with friction over that of the same run without friction"
+  note: "check, not evidence: total variation of p^ over 10-20 s with friction over that of the same run without friction. Any disturbance outside the regressor W keeps the gradient law moving (the text's own reason: 'since an additive disturbance is present'); it held for every reading tried: friction read as viscous (plant.friction_velocity=1.0: 2.37), and a control on the friction level is meaningless because it applies to both runs (0.05 on both gives 1.0)"
 - id: hw_pd_control
   figure: fig18
   experiments: []

@@ -94,3 +94,59 @@ def fraction_within(results: Mapping[str, Result], experiments: Sequence[str], s
         if res.ok and float(np.max(norm_of(res, signals))) <= bound:
             inside += 1
     return inside / len(experiments)
+
+
+def _tail(res: Result, last: float) -> np.ndarray:
+    """Mask of the samples in the last ``last`` seconds of a run (the late part of a panel, whatever the
+    run length: the same claim reads 15-20 s of a 20 s run and 45-50 s of a 50 s one)."""
+    t = res.data["t"].to_numpy()
+    return window(res, float(t[-1]) - last)
+
+
+@metric("tail_mean")
+def tail_mean(results: Mapping[str, Result], experiment: str, signals: Sequence[str],
+              last: float = 5.0) -> float:
+    """Mean over the last ``last`` seconds of the sum of ``signals``: the settled estimate, e.g. of
+    p3 + p4 (sec. 3.2.1, "the total constant inertia (p(3) + p(4) = 20) is estimated correctly")."""
+    res = need(results, experiment)
+    return float(np.mean(_sum_of(res, signals)[_tail(res, last)]))
+
+
+@metric("tail_relative_error")
+def tail_relative_error(results: Mapping[str, Result], experiment: str, signal: str, true: float,
+                        last: float = 10.0) -> float:
+    """|mean over the last ``last`` seconds of ``signal`` - true| / |true| (e.g. p^4 against p4 = 5,
+    (3.2))."""
+    res = need(results, experiment)
+    return float(abs(np.mean(res.data[signal].to_numpy()[_tail(res, last)]) - true) / abs(true))
+
+
+@metric("max_abs_spread")
+def max_abs_spread(results: Mapping[str, Result], experiments: Sequence[str], signals: Sequence[str],
+                   t_min: float | None = None, t_max: float | None = None) -> float:
+    """Largest over smallest, across ``experiments`` (e.g. the k sweep of sec. 3.2.1), of max ||signals||
+    in the window: 1 when the error range is the same for every run, >= 1 always."""
+    peaks = [float(np.max(norm_of(need(results, e), signals)[window(need(results, e), t_min, t_max)]))
+             for e in experiments]
+    return max(peaks) / min(peaks)
+
+
+@metric("peak_abs")
+def peak_abs(results: Mapping[str, Result], experiment: str, signals: Sequence[str],
+             t_min: float | None = None, t_max: float | None = None) -> float:
+    """max over the window and over ``signals`` of |signal| (each signal against a printed axis, not the
+    norm): e.g. the largest estimate |p^_i| against fig. 16's estimate axis (-20..40)."""
+    res = need(results, experiment)
+    mask = window(res, t_min, t_max)
+    return float(max(np.max(np.abs(res.data[s].to_numpy()[mask])) for s in signals))
+
+
+@metric("max_estimate_variation_ratio")
+def max_estimate_variation_ratio(results: Mapping[str, Result], pairs: Sequence[Sequence[str]],
+                                 signals: Sequence[str] = ("p1_hat", "p2_hat", "p3_hat", "p4_hat"),
+                                 t_min: float | None = None, t_max: float | None = None) -> float:
+    """The largest of estimate_variation_ratio over (numerator, denominator) pairs: < 1 when the
+    numerator is the smoother in every pair (e.g. composite over direct in figs. 10 and 11, sec. 3.2.2:
+    "Both figures show that the application of a composite adaptation algorithm results in a smoother
+    behaviour of the parameter vector")."""
+    return max(estimate_variation_ratio(results, num, den, signals, t_min, t_max) for num, den in pairs)

@@ -40,3 +40,38 @@ def test_fraction_within_counts_diverged_runs_as_outside():
     assert fraction_within(res, ["a"], ["e_s", "e_e"], 0.01 + 1e-12) == 1.0  # the norm, not each signal
     with pytest.raises(MissingResult):
         fraction_within(res, ["a", "x"], ["e_s", "e_e"], 0.04)
+
+
+def test_tail_metrics_read_the_last_seconds_whatever_the_run_length():
+    from repro.metrics.tenbult1993 import tail_mean, tail_relative_error
+    short = _res("a", 2.0)
+    t = short.data["t"].to_numpy()
+    assert tail_mean({"a": short}, "a", ["p3_hat", "p4_hat"], last=5.0) == pytest.approx(
+        np.mean(20.0 * (1.0 - np.exp(-t[t >= 45.0] / 2.0))))
+    ramp = Result("r", pd.DataFrame({"t": t, "p4_hat": t / 10.0}), {}, "ok", "", 0.0, 50.0)
+    # mean of t/10 over 40..50 s is 4.5: 10 % below p4 = 5
+    assert tail_relative_error({"r": ramp}, "r", "p4_hat", 5.0, last=10.0) == pytest.approx(0.1, rel=1e-3)
+
+
+def test_max_abs_spread_and_peak_abs():
+    from repro.metrics.tenbult1993 import max_abs_spread, peak_abs
+    t = np.linspace(0.0, 50.0, 501)
+    def run(name, amp):
+        return Result(name, pd.DataFrame({"t": t, "e_s": amp * np.sin(t), "e_e": amp * np.cos(t),
+                                          "p4_hat": -amp * t}), {}, "ok", "", 0.0, 50.0)
+    res = {"a": run("a", 1e-3), "b": run("b", 4e-3), "c": run("c", 2e-3)}
+    assert max_abs_spread(res, ["a", "b", "c"], ["e_s", "e_e"], t_min=40.0) == pytest.approx(4.0, rel=1e-6)
+    assert max_abs_spread(res, ["a"], ["e_s", "e_e"]) == pytest.approx(1.0)
+    assert peak_abs(res, "b", ["e_s", "p4_hat"]) == pytest.approx(0.2, rel=1e-6)  # |-4e-3 * 50|
+    assert peak_abs(res, "b", ["e_s"], t_max=1.0) == pytest.approx(4e-3 * np.sin(1.0), rel=1e-6)  # t = 1 is a sample
+
+
+def test_max_estimate_variation_ratio_is_the_worst_pair():
+    from repro.metrics.tenbult1993 import estimate_variation_ratio, max_estimate_variation_ratio
+    res = {"a": _res("a", 2.0), "b": _res("b", 4.0), "c": _res("c", 8.0)}
+    # each run's estimates rise monotonically from 0 towards p: total variation = sum_i p_i (1 - e^{-50/tau})
+    pairs = [["a", "b"], ["b", "c"]]
+    expected = max(estimate_variation_ratio(res, "a", "b"), estimate_variation_ratio(res, "b", "c"))
+    assert max_estimate_variation_ratio(res, pairs) == pytest.approx(expected)
+    tv = lambda tau: 26.0 * (1.0 - np.exp(-50.0 / tau))
+    assert max_estimate_variation_ratio(res, pairs) == pytest.approx(tv(4.0) / tv(8.0), rel=1e-9)
