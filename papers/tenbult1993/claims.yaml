@@ -43,7 +43,7 @@
   unit: kg m^2
   tolerance: {rel: 0.05}
   source: sec. 3.2.1, fig. 6
-  note: "mean of p^3 + p^4 over the last 5 s of the run (was: over 15-20 s, the same window for a 20 s run; the new metric follows the run length of assumption run_length). Fails at 20 s: not converged on the chosen slow trajectory (p^3 = 4.8); see the sensitivity rows for run_length/panel_50s and trajectory"
+  note: "mean of p^3 + p^4 over the last 5 s of the run (was: over 15-20 s, the same window for a 20 s run; the new metric follows the run length of assumption run_length). Fails at 20 s: not converged on the chosen slow trajectory (p^3 = 4.8); at 50 s (run_length/panel_50s) 17.9, still fails; on the w = 2 trajectory (trajectory/w2) 19.8, passes: depends on the trajectory"
   controls:
     - id: gamma_1
       overrides: ["controller.Gamma=[1.0,1.0,1.0,1.0]"]
@@ -124,7 +124,7 @@
   unit: "m, rad"
   tolerance: {range: [0.001, 0.01]}
   source: sec. 3.2.2, fig. 8
-  note: "max ||e|| over the run, two-sided to the order of magnitude of the axis (was [0, 0.01]). Fails by 7 %: the maximum (0.0107) is in the first second, while p^ moves from 0; after 5 s max |e| = 0.0049; see the trajectory row of the sensitivity"
+  note: "max ||e|| over the run, two-sided to the order of magnitude of the axis (was [0, 0.01]). Fails by 7 %: the maximum (0.0107) is in the first second, while p^ moves from 0; after 5 s max |e| = 0.0049. Depends on the trajectory: passes on trajectory/half_amplitude (0.0043), w07 and ch4_form"
   controls:
     - id: p0_true
       overrides: ["controller.p0=[3.0,3.0,15.0,5.0]"]
@@ -150,14 +150,14 @@
 - id: composite_closer_to_true_no_initial_errors
   figure: fig10
   experiments: [fig10_composite, fig10_direct]
-  statement: "composite adaptation gives faster parameter convergence (no initial errors): closer to the true parameters at 50 s"
-  metric: estimate_error_ratio
-  args: {numerator: fig10_composite, denominator: fig10_direct, "true": [3.0, 3.0, 15.0, 5.0], at: 50.0}
+  statement: "composite adaptation gives faster parameter convergence (no initial errors): closer to the true parameters"
+  metric: max_estimate_error_ratio
+  args: {numerator: fig10_composite, denominator: fig10_direct, "true": [3.0, 3.0, 15.0, 5.0], times: [10.0, 20.0, 30.0, 40.0, 50.0]}
   paper: "< 1"
   unit: "-"
   tolerance: {range: [0.0, 1.0]}
   source: sec. 3.2.2, fig. 10
-  note: "||p^(50 s) - p||, composite over direct. Replaces composite_faster_no_initial_errors (time to within 5 % of the run's own final estimate: a self-referential measure of convergence that a run converging to the wrong value passes)"
+  note: "the largest over t = 10, 20, 30, 40, 50 s (the ticks of fig. 10's 0-50 s panels) of ||p^(t) - p||, composite over direct (per time 0.85, 0.74, 0.65, 0.57, 0.49; was ||p^(50 s) - p|| alone, 0.487). Replaces composite_faster_no_initial_errors (time to within 5 % of the run's own final estimate: a self-referential measure that a run converging to the wrong value passes)"
   controls:
     - id: direct_law
       overrides: [controller.adaptation=direct]
@@ -166,13 +166,13 @@
   figure: fig11
   experiments: [fig9, fig5]
   statement: "composite adaptation gives faster parameter convergence (to the true parameters, large initial errors)"
-  metric: settling_time_ratio
-  args: {numerator: fig9, denominator: fig5, "true": [3.0, 3.0, 15.0, 5.0]}
+  metric: max_estimate_error_ratio
+  args: {numerator: fig9, denominator: fig5, "true": [3.0, 3.0, 15.0, 5.0], times: [10.0, 20.0, 30.0, 40.0, 50.0]}
   paper: "< 1"
   unit: "-"
   tolerance: {range: [0.0, 1.0]}
   source: sec. 3.2.2, fig. 11
-  note: "time after which ||p^(t) - p|| stays below 5 % of ||p||, composite over direct. Replaces composite_faster_large_errors (settling to the run's own final value, self-referential). Fails at the printed gains (Gamma_comp = 0.1 Gamma_direct): the composite p^3 creeps to 15 more slowly; see assumption composite_gain for equal gains"
+  note: "the largest over t = 10, 20, 30, 40, 50 s (the ticks of fig. 11's 0-50 s panels) of ||p^(t) - p||, composite over direct (issue 16: the parameter error at fixed times). Was the ratio of the settling times to within 5 % of p (1.96), which gives exactly 1.0, a pass, when neither run gets there (trajectory/half_amplitude, large_initial_errors/other_sign); before that, settling to the run's own final value (composite_faster_large_errors, self-referential, removed). Per time: 1.68, 2.07, 2.57, 1.58, 0.89 (composite closer only at 50 s, where the direct error fluctuates up): fails at the printed gains (Gamma_comp = 0.1 Gamma_direct); see assumption composite_gain for equal gains"
   controls:
     - id: direct_law
       overrides: [controller.adaptation=direct]
@@ -271,7 +271,7 @@
   unit: "-"
   tolerance: {range: [4.0, 40.0]}
   source: sec. 3.2.5, fig. 16 (estimate panel)
-  note: "new (issue 16): the largest |p^_i| over the run against the printed estimate axis. Fails: the start from p^(0) = 0 holds M on its 50 N m limit in the first second and p^4 = Gamma_4 q_ur'' e_ru winds up to 186 at 0.64 s (true 5); see the trajectory rows of the sensitivity"
+  note: "new (issue 16): the largest |p^_i| over the run against the printed estimate axis. Fails: the start from p^(0) = 0 holds M on its 50 N m limit in the first second and p^4 = Gamma_4 q_ur'' e_ru winds up to 186 at 0.64 s (true 5). Depends on the trajectory: passes on half_amplitude (7.4), w07 (4.9), ch4_form (4.9), where |M| needs less than the limit; with p^(0) = p (control p0_true) 15.0"
   controls:
     - id: p0_true
       overrides: ["controller.p0=[3.0,3.0,15.0,5.0]"]
@@ -289,7 +289,7 @@
   unit: "-"
   tolerance: {range: [1.0, 1.0]}
   source: sec. 3.2.5, fig. 16
-  note: "fraction of five noise realisations (seeds 1-5, fixed before the runs as the first five) that run to the end with ||e|| <= 0.04. Merges noise_saturation_robust (the run of record, seed 1, one of the five: the same statement). Fails: seed 1 diverges at about 7.2 s; seeds 2-5 stay within the axis (max ||e|| about 0.02), but in every realisation p^4 is pumped to 150-230 at 0.64 s while M sits on its limit: marginal on this trajectory, and whether it is the paper's or the reconstruction's is in the trajectory rows of the sensitivity (NOTES.md, fig. 16)"
+  note: "fraction of five noise realisations (seeds 1-5, fixed before the runs as the first five) that run to the end with ||e|| <= 0.04. Merges noise_saturation_robust (the run of record, seed 1, one of the five: the same statement). Fails: seed 1 diverges at about 7.2 s; seeds 2-5 stay within the axis (max ||e|| about 0.02), but in every realisation p^4 is pumped to 150-230 at 0.64 s while M sits on its limit: marginal on this trajectory and reconstruction-sensitive, not evidence against the paper: every seed stays bounded on trajectory/half_amplitude, w07 and ch4_form (1.0), and with p^(0) = p (NOTES.md, fig. 16)"
   controls:
     - id: p0_true
       overrides: ["controller.p0=[3.0,3.0,15.0,5.0]"]
@@ -307,14 +307,14 @@
   unit: "m, rad"
   tolerance: {range: [0.002, 0.02]}
   source: sec. 3.2.5, fig. 17
-  note: "new (issue 14: the fig. 17 claim that can fail): max ||e|| over the run against the printed axis +-0.02, two-sided to its order of magnitude"
+  note: "new (issue 14: the fig. 17 claim that can fail): max ||e|| over the run against the printed axis +-0.02, two-sided to its order of magnitude. Depends on the run length: 0.0210 over 50 s (run_length/panel_50s, fails); and on the trajectory (w2: 0.032)"
   controls:
     - id: p0_true
       overrides: ["controller.p0=[3.0,3.0,15.0,5.0]"]
       why: "the caption's garbled 'Q(O)=Q' read as p^(0) = p (the true parameters) instead of p^(0) = 0"
-    - id: friction_5
-      overrides: ["plant.coulomb=[5.0,5.0,5.0]"]
-      why: "'M_f = [.5 .5 .5]' with the dots lost: 5 N, 5 N m on each coordinate"
+    - id: friction_viscous
+      overrides: [plant.friction_velocity=1.0]
+      why: "the friction read as a smooth (nearly viscous, 0.5 tanh(q')) term instead of 0.5 sign(q')"
 - id: friction_estimates_do_not_settle
   figure: fig17
   experiments: [fig17, fig12_analytical]

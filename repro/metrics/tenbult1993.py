@@ -150,3 +150,13 @@ def max_estimate_variation_ratio(results: Mapping[str, Result], pairs: Sequence[
     "Both figures show that the application of a composite adaptation algorithm results in a smoother
     behaviour of the parameter vector")."""
     return max(estimate_variation_ratio(results, num, den, signals, t_min, t_max) for num, den in pairs)
+
+
+@metric("max_estimate_error_ratio")
+def max_estimate_error_ratio(results: Mapping[str, Result], numerator: str, denominator: str,
+                             true: Sequence[float], times: Sequence[float],
+                             signals: Sequence[str] = ("p1_hat", "p2_hat", "p3_hat", "p4_hat")) -> float:
+    """The largest, over fixed ``times``, of ||p^(t) - p|| of one run over that of another: < 1 when the
+    numerator is closer to the true p at every one of them ("faster parameter convergence", sec. 3.2.2,
+    read as the parameter error at the panels' ticks rather than at one instant)."""
+    return max(estimate_error_ratio(results, numerator, denominator, true, t, signals) for t in times)

@@ -75,3 +75,12 @@ def test_max_estimate_variation_ratio_is_the_worst_pair():
     assert max_estimate_variation_ratio(res, pairs) == pytest.approx(expected)
     tv = lambda tau: 26.0 * (1.0 - np.exp(-50.0 / tau))
     assert max_estimate_variation_ratio(res, pairs) == pytest.approx(tv(4.0) / tv(8.0), rel=1e-9)
+
+
+def test_max_estimate_error_ratio_over_fixed_times():
+    from repro.metrics.tenbult1993 import max_estimate_error_ratio
+    res = {"a": _res("a", 2.0), "b": _res("b", 4.0)}
+    true = [3.0, 3.0, 15.0, 5.0]
+    # ||p^(t) - p|| = ||p|| e^{-t/tau}: the ratio e^{-t/2} / e^{-t/4} = e^{-t/4} is largest at the first time
+    assert max_estimate_error_ratio(res, "a", "b", true, [10.0, 20.0]) == pytest.approx(np.exp(-2.5), rel=1e-6)
+    assert max_estimate_error_ratio(res, "b", "a", true, [10.0, 20.0]) == pytest.approx(np.exp(5.0), rel=1e-6)
