@@ -224,6 +224,18 @@ paper:
       description: Coulomb friction 0.5 sign(q') on each coordinate in the plant only, Lambda = 20, 20 s
       base: _continuous
       overrides: ["controller.Lambda=[20.0,20.0]", "plant.coulomb=[0.5,0.5,0.5]"]
+    fig10_direct_gamma1:
+      description: the direct law at the composite runs' Gamma = 1 (fig10 at equal gains; issue 16), no initial errors, 50 s
+      base: fig10_direct
+      overrides: ["controller.Gamma=[1.0,1.0,1.0,1.0]"]
+    fig11_direct_gamma1:
+      description: the direct law at Gamma = 1 with large initial errors (fig11 at equal gains; issue 16), 50 s
+      base: fig5
+      overrides: ["controller.Gamma=[1.0,1.0,1.0,1.0]"]
+    fig15_analytical:
+      description: fig15's settings with the analytical q_ur', q_ur'' instead of the Lagrange O(h^2) differentiation
+      base: fig15
+      overrides: [controller.derivatives=analytical]
     sweep_k:
       description: the k sweep (sec. 3.2.1), k = {model.k}, otherwise as fig5 (k = 10) and fig7 (k = 1e4)
       base: fig5

@@ -147,6 +147,21 @@
     - id: direct_law
       overrides: [controller.adaptation=direct]
       why: "the direct law (2.19) in the composite runs, at their printed gain Gamma = 1: is the smoothness the law's or the lower gain's (the text: 'could be ascribed to the lower adaptation gain')?"
+- id: composite_smoother_equal_gain
+  figure: fig10
+  experiments: [fig10_composite, fig10_direct_gamma1, fig9, fig11_direct_gamma1]
+  statement: "composite adaptation results in a smoother behaviour of the parameter vector (the law, not the gain: both laws at Gamma = 1)"
+  metric: max_estimate_variation_ratio
+  args: {pairs: [[fig10_composite, fig10_direct_gamma1], [fig9, fig11_direct_gamma1]]}
+  paper: "< 1"
+  unit: "-"
+  tolerance: {range: [0.0, 0.99]}
+  source: sec. 3.2.2, figs. 10 and 11
+  note: "issue 16: composite_smoother compares the composite law at Gamma = 1 with the direct law at Gamma = 10 (gain-confounded, as the text itself says); here both laws run at Gamma = 1 (fig10_direct_gamma1, fig11_direct_gamma1). 'Smoother' read as at least 1 % less total variation of p^1..p^4 over 0-50 s (0.99: equal laws give exactly 1)"
+  controls:
+    - id: direct_law
+      overrides: [controller.adaptation=direct]
+      why: "the direct law in every run: then the pairs are the same law at the same gain, ratio 1"
 - id: composite_closer_to_true_no_initial_errors
   figure: fig10
   experiments: [fig10_composite, fig10_direct]
@@ -228,6 +243,21 @@
     - id: k_10
       overrides: [model.k=10.0]
       why: "k = 10 of the other figures: the text says k was raised to 1000 'in order to obtain a stable behaviour'"
+- id: lagrange_worse_than_analytical
+  figure: fig15
+  experiments: [fig15, fig15_analytical]
+  statement: "the fairly bad performance of fig. 15 is caused by the O(h^2) imprecision of the Lagrange differentiation"
+  metric: ratio_of_max_abs
+  args: {numerator: fig15, denominator: fig15_analytical, signals: [e_s, e_e]}
+  paper: "> 1"
+  unit: "-"
+  tolerance: {range: [1.1, null]}
+  source: sec. 3.2.4, fig. 15
+  note: "max ||e|| with Lagrange differentiation over that with the analytical derivatives at the same settings (k = 1000, Lambda = 10, K_r = 10, Gamma = 1, dt = 0.01); 'caused by' read as at least 10 % worse. The sharper form of lagrange_fairly_bad, which is weak (the analytical run is as bad)"
+  controls:
+    - id: fine_sampling
+      overrides: [integrator.dt=0.001]
+      why: "a tenfold finer sample: the O(h^2) differentiation error falls a hundredfold, so the Lagrange run should come close to the analytical one"
 - id: noise_robust
   figure: fig16_noise
   experiments: [fig16_noise]

@@ -104,7 +104,7 @@ def _tail(res: Result, last: float) -> np.ndarray:
 
 
 @metric("tail_mean")
-def tail_mean(results: Mapping[str, Result], experiment: str, signals: Sequence[str],
+def tail_mean(results: Mapping[str, Result], experiment: Experiment, signals: Signals,
               last: float = 5.0) -> float:
     """Mean over the last ``last`` seconds of the sum of ``signals``: the settled estimate, e.g. of
     p3 + p4 (sec. 3.2.1, "the total constant inertia (p(3) + p(4) = 20) is estimated correctly")."""
@@ -113,7 +113,7 @@ def tail_mean(results: Mapping[str, Result], experiment: str, signals: Sequence[
 
 
 @metric("tail_relative_error")
-def tail_relative_error(results: Mapping[str, Result], experiment: str, signal: str, true: float,
+def tail_relative_error(results: Mapping[str, Result], experiment: Experiment, signal: Signal, true: float,
                         last: float = 10.0) -> float:
     """|mean over the last ``last`` seconds of ``signal`` - true| / |true| (e.g. p^4 against p4 = 5,
     (3.2))."""
@@ -122,7 +122,7 @@ def tail_relative_error(results: Mapping[str, Result], experiment: str, signal: 
 
 
 @metric("max_abs_spread")
-def max_abs_spread(results: Mapping[str, Result], experiments: Sequence[str], signals: Sequence[str],
+def max_abs_spread(results: Mapping[str, Result], experiments: Experiments, signals: Signals,
                    t_min: float | None = None, t_max: float | None = None) -> float:
     """Largest over smallest, across ``experiments`` (e.g. the k sweep of sec. 3.2.1), of max ||signals||
     in the window: 1 when the error range is the same for every run, >= 1 always."""
@@ -132,7 +132,7 @@ def max_abs_spread(results: Mapping[str, Result], experiments: Sequence[str], si
 
 
 @metric("peak_abs")
-def peak_abs(results: Mapping[str, Result], experiment: str, signals: Sequence[str],
+def peak_abs(results: Mapping[str, Result], experiment: Experiment, signals: Signals,
              t_min: float | None = None, t_max: float | None = None) -> float:
     """max over the window and over ``signals`` of |signal| (each signal against a printed axis, not the
     norm): e.g. the largest estimate |p^_i| against fig. 16's estimate axis (-20..40)."""
@@ -143,7 +143,7 @@ def peak_abs(results: Mapping[str, Result], experiment: str, signals: Sequence[s
 
 @metric("max_estimate_variation_ratio")
 def max_estimate_variation_ratio(results: Mapping[str, Result], pairs: Sequence[Sequence[str]],
-                                 signals: Sequence[str] = ("p1_hat", "p2_hat", "p3_hat", "p4_hat"),
+                                 signals: Signals = ("p1_hat", "p2_hat", "p3_hat", "p4_hat"),
                                  t_min: float | None = None, t_max: float | None = None) -> float:
     """The largest of estimate_variation_ratio over (numerator, denominator) pairs: < 1 when the
     numerator is the smoother in every pair (e.g. composite over direct in figs. 10 and 11, sec. 3.2.2:
@@ -153,9 +153,9 @@ def max_estimate_variation_ratio(results: Mapping[str, Result], pairs: Sequence[
 
 
 @metric("max_estimate_error_ratio")
-def max_estimate_error_ratio(results: Mapping[str, Result], numerator: str, denominator: str,
+def max_estimate_error_ratio(results: Mapping[str, Result], numerator: Experiment, denominator: Experiment,
                              true: Sequence[float], times: Sequence[float],
-                             signals: Sequence[str] = ("p1_hat", "p2_hat", "p3_hat", "p4_hat")) -> float:
+                             signals: Signals = ("p1_hat", "p2_hat", "p3_hat", "p4_hat")) -> float:
     """The largest, over fixed ``times``, of ||p^(t) - p|| of one run over that of another: < 1 when the
     numerator is closer to the true p at every one of them ("faster parameter convergence", sec. 3.2.2,
     read as the parameter error at the panels' ticks rather than at one instant)."""
