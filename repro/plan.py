@@ -16,12 +16,17 @@ Each input error raises :class:`repro.errors.UserError` with a one-line message 
 
 from __future__ import annotations
 
+import copy
+import json
 import math
+import os
+import tempfile
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any, Iterable, Mapping
 
 from hydra import compose
+from hydra.core.override_parser.overrides_parser import OverridesParser
 from hydra.errors import HydraException, InstantiationException
 from omegaconf import DictConfig, OmegaConf
 from omegaconf.errors import OmegaConfBaseException
@@ -194,43 +199,79 @@ def _cause(exc: BaseException) -> str:
     return first if isinstance(exc, (ValueError, UserError)) else f"{type(exc).__name__}: {first}"
 
 
+_PARSER = OverridesParser.create()
+#: config groups: an override of one (``integrator=rk4``) needs a full composition
+_GROUPS = ("model", "controller", "integrator", "trajectory", "paper", "hydra")
+
+
+def _is_value(override: str) -> bool:
+    """A plain ``a.b=value`` override of an existing key (no group choice, addition or deletion)."""
+    if override.startswith(("+", "~")) or "=" not in override:
+        return False
+    key = override.split("=", 1)[0]
+    return "." in key and key.split(".", 1)[0] not in ("hydra", "paper") or \
+        ("." not in key and key not in _GROUPS and key not in RUN_KEYS)
+
+
 class _Composer:
     """Composes and declares runs once per distinct override list (memoised)."""
 
     def __init__(self, key: str, experiments: Mapping[str, Experiment], extra: list[str],
-                 max_samples: int) -> None:
+                 max_samples: int, store: DeclarationStore | None = None) -> None:
         self.key = key
         self.experiments = experiments
         self.extra = extra
         self.max_samples = max_samples
+        self.store = store
         self._cfg: dict[tuple[str, tuple[str, ...]], DictConfig] = {}
         self._declared: dict[str, Declared] = {}
 
     def compose(self, name: str, more: tuple[str, ...] = (), where: str = "") -> DictConfig:
         key = (name, more)
         if key not in self._cfg:
-            exp = self.experiments[name]
-            merged = merge_overrides([f"paper={self.key}", *exp.overrides], [*self.extra, *more])
             try:
-                self._cfg[key] = compose(config_name="config", overrides=merged)
+                self._cfg[key] = self._values_on(name, more) if more and all(map(_is_value, more)) \
+                    else self._compose(name, more)
             except (HydraException, OmegaConfBaseException) as exc:
                 raise UserError(f"{where or 'experiment ' + repr(name)}: {_cause(exc)}") from None
         return self._cfg[key]
 
+    def _compose(self, name: str, more: tuple[str, ...]) -> DictConfig:
+        exp = self.experiments[name]
+        merged = merge_overrides([f"paper={self.key}", *exp.overrides], [*self.extra, *more])
+        return compose(config_name="config", overrides=merged)
+
+    def _values_on(self, name: str, more: tuple[str, ...]) -> DictConfig:
+        """The experiment's composed config with value overrides set on a copy: what Hydra's compose of
+        the merged override list gives (the same parser, the schema's types and key checks), without a
+        full composition per control or alternative (tested against compose)."""
+        cfg = copy.deepcopy(self.compose(name))
+        for override in more:
+            parsed = _PARSER.parse_override(override)
+            OmegaConf.update(cfg, parsed.key_or_group, parsed.value(), merge=False)
+        return cfg
+
     def declare(self, run: Run, where: str) -> Declared:
-        digest = run.cache_key().config
+        key = run.cache_key()
+        digest = key.config
         if digest not in self._declared:
             try:
                 kind = get_experiment_kind(run.kind)
             except KeyError as exc:
                 raise UserError(f"paper.experiments.{run.experiment}.kind: {exc.args[0]}") from None
             self._check_work(run.cfg, where)
+            known = self.store.get(key) if self.store is not None else None
+            if known is not None:  # built before from this very config, code and dependencies
+                self._declared[digest] = known
+                return known
             try:
                 self._declared[digest] = kind.declare(run.cfg)
             except UserError:
                 raise
             except Exception as exc:  # noqa: BLE001 - any failure to build a part is bad input
                 raise UserError(f"{where}: {_cause(exc)}") from None
+            if self.store is not None:
+                self.store.put(key, self._declared[digest])
         return self._declared[digest]
 
     def _check_work(self, cfg: DictConfig, where: str) -> None:
@@ -247,6 +288,39 @@ class _Composer:
         if samples > self.max_samples:
             raise UserError(f"{where}: sim.duration / integrator.dt = {samples:.3g} samples, more than "
                             f"max_samples={self.max_samples} (raise max_samples= to run it anyway)")
+
+
+class DeclarationStore:
+    """What a run declares, kept beside the Result cache (``<cache_dir>/declared/``) under the run's
+    content address: a config that built before, with the same code and dependencies, builds again, so a
+    warm plan need not rebuild every controller (a periodic BVP, an MPC compilation). Unreadable entries
+    are ignored, writes are atomic, and a failure to write costs nothing but the saving."""
+
+    def __init__(self, root: Path) -> None:
+        self.root = Path(root) / "declared"
+
+    def _path(self, key: CacheKey) -> Path:
+        return self.root / key.value[:2] / f"{key.value}.json"
+
+    def get(self, key: CacheKey) -> Declared | None:
+        """The stored declaration, or None."""
+        try:
+            data = json.loads(self._path(key).read_text())
+            return Declared(frozenset(data["columns"]), frozenset(data["scalars"]))
+        except (OSError, ValueError, KeyError, TypeError):
+            return None
+
+    def put(self, key: CacheKey, declared: Declared) -> None:
+        """Store a declaration (atomically; a failure is ignored)."""
+        path = self._path(key)
+        try:
+            path.parent.mkdir(parents=True, exist_ok=True)
+            fd, tmp = tempfile.mkstemp(prefix=".tmp-", dir=path.parent)
+            with os.fdopen(fd, "w") as fh:
+                json.dump({"columns": sorted(declared.columns), "scalars": sorted(declared.scalars)}, fh)
+            os.replace(tmp, path)
+        except OSError:
+            return
 
 
 # --- assumptions ----------------------------------------------------------------------------------------
@@ -341,7 +415,8 @@ def make_plan(cfg: DictConfig, task_overrides: Iterable[str]) -> Plan:
         selected = list(experiments)
     else:
         selected = expand_ids([str(cfg.experiment)], experiments, grids, "experiment")
-    composer = _Composer(key, experiments, user_overrides(task_overrides), int(cfg.max_samples))
+    store = DeclarationStore(Path(str(cfg.cache_dir))) if cfg.cache else None
+    composer = _Composer(key, experiments, user_overrides(task_overrides), int(cfg.max_samples), store)
     runs: dict[str, Run] = {}
     declared: dict[str, Declared] = {}
     for name in selected:

@@ -123,3 +123,29 @@ def test_partial_plan_judges_only_claims_whose_experiments_all_run() -> None:
     assert all(set(c.runs) == {"fig3"} for c in plan.judged.values())
     assert "fig3_error_max" in plan.judged and "fig5_rk_does_not_improve" not in plan.judged
     assert set(plan.figures) == {"fig3"}
+
+
+def test_value_overrides_on_a_copy_equal_a_full_composition() -> None:
+    """Controls and alternatives set values on a copy of the experiment's composed config; for every one
+    of veldpaus1996 and raouf2013 that equals Hydra's compose of the merged override list."""
+    from repro.plan import _Composer, _is_value
+
+    for key in ("veldpaus1996", "raouf2013"):
+        base = cfg(f"paper={key}")
+        plan = make_plan(base, [f"paper={key}"])
+        composer = _Composer(key, plan.experiments, [], 10**9)
+        checked = 0
+        for run in plan.runs.values():
+            if run.role == "experiment":
+                continue
+            more = tuple(o for c in plan.claims for ctl in c.controls
+                         if run.id.endswith(f"@control:{ctl.id}") for o in ctl.overrides) or tuple(
+                o for a in plan.assumptions for alt, ovs in a.alternatives
+                if run.id.endswith(f"@alt:{a.id}/{alt}") for o in ovs)
+            if not more or not all(map(_is_value, more)):
+                continue
+            fast = OmegaConf.to_container(composer.compose(run.experiment, more), resolve=True)
+            full = OmegaConf.to_container(composer._compose(run.experiment, more), resolve=True)
+            assert fast == full, (key, run.id)
+            checked += 1
+        assert checked > 5, key
