@@ -83,10 +83,10 @@ overrides:
 - integrator.dt=0.02
 - integrator.rtol=1.0e-4
 - integrator.atol=1.0e-6
+- sim.duration=20.0
 - controller.adaptation=none
 - controller.p0=[3.0,3.0,15.0,5.0]
 - controller.Lambda=[20.0,20.0]
 - sim.initial=given
 - sim.q0=[-3.0,-2.0,-2.0]
 - sim.qd0=[0.5,0.0,0.0]
-- sim.duration=20.0

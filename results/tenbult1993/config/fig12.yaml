@@ -73,12 +73,12 @@ plant:
   coulomb: null
   friction_velocity: 0.001
 overrides:
-- controller.derivatives=weak
-- controller.a_weak=100.0
-- controller.Lambda=[20.0,20.0]
 - integrator.hold=false
 - integrator.dt=0.02
 - integrator.rtol=1.0e-4
 - integrator.atol=1.0e-6
 - sim.initial=desired
 - sim.duration=20.0
+- controller.Lambda=[20.0,20.0]
+- controller.derivatives=weak
+- controller.a_weak=100.0

@@ -73,11 +73,11 @@ overrides:
 - integrator=rk4
 - integrator.dt=0.01
 - integrator.hold=true
+- sim.initial=desired
+- sim.duration=20.0
 - model.k=1000.0
 - controller.derivatives=numerical
 - controller.numerical_method=lagrange
 - controller.Lambda=[10.0,10.0]
 - controller.K_r=[10.0,10.0,10.0]
 - controller.Gamma=[1.0,1.0,1.0,1.0]
-- sim.initial=desired
-- sim.duration=20.0

@@ -76,6 +76,6 @@ overrides:
 - integrator.dt=0.01
 - integrator.hold=true
 - controller.Lambda=[20.0,20.0]
-- plant.saturation=[10.0,50.0]
 - sim.initial=desired
 - sim.duration=20.0
+- plant.saturation=[10.0,50.0]

@@ -76,9 +76,9 @@ overrides:
 - integrator.dt=0.01
 - integrator.hold=true
 - controller.Lambda=[20.0,20.0]
-- plant.noise_std=0.001
-- plant.noise_seed=2
-- plant.noise_dt=0.01
-- plant.saturation=[10.0,50.0]
 - sim.initial=desired
 - sim.duration=20.0
+- plant.noise_std=0.001
+- plant.noise_dt=0.01
+- plant.saturation=[10.0,50.0]
+- plant.noise_seed=2

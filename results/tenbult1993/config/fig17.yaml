@@ -76,11 +76,11 @@ plant:
   - 0.5
   friction_velocity: 0.001
 overrides:
-- controller.Lambda=[20.0,20.0]
-- plant.coulomb=[0.5,0.5,0.5]
 - integrator.hold=false
 - integrator.dt=0.02
 - integrator.rtol=1.0e-4
 - integrator.atol=1.0e-6
 - sim.initial=desired
 - sim.duration=20.0
+- controller.Lambda=[20.0,20.0]
+- plant.coulomb=[0.5,0.5,0.5]

@@ -81,8 +81,8 @@ plant:
 overrides:
 - integrator.hold=false
 - integrator.dt=0.02
-- integrator.rtol=1.0e-3
 - integrator.atol=1.0e-6
+- integrator.rtol=1.0e-3
 - controller.lambda_schedule=time_varying
 - controller.t_max=10.0
 - controller.Lambda_max=[20.0,20.0]

@@ -79,13 +79,10 @@ plant:
   coulomb: null
   friction_velocity: 0.001
 overrides:
-- controller.adaptation=composite
-- controller.Gamma=[1.0,1.0,1.0,1.0]
-- integrator.method=LSODA
 - integrator.hold=false
 - integrator.dt=0.02
-- integrator.rtol=1.0e-3
 - integrator.atol=1.0e-6
+- integrator.rtol=1.0e-3
 - controller.lambda_schedule=time_varying
 - controller.t_max=10.0
 - controller.Lambda_max=[20.0,20.0]
@@ -93,3 +90,6 @@ overrides:
 - sim.q0=[-3.0,-2.0,-2.0]
 - sim.qd0=[0.5,0.0,0.0]
 - sim.duration=50.0
+- controller.adaptation=composite
+- controller.Gamma=[1.0,1.0,1.0,1.0]
+- integrator.method=LSODA
