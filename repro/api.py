@@ -1,8 +1,11 @@
 """The Python entry point: the CLI's own path (compose, plan, run, report) for notebooks and scripts.
 
+(``list_papers``/``list_experiments``, not ``papers``/``experiments``: those names are the subpackage
+``repro.papers`` and the module ``repro.experiments``, which would shadow functions of the same name.)
+
     import repro
-    repro.papers()                                   # ['fat2010', 'penafernandez_dcsv', ...]
-    repro.experiments("veldpaus1996")                # {'fig3': 'Euler at 100 Hz, ...', ...}
+    repro.list_papers()                                   # ['fat2010', 'penafernandez_dcsv', ...]
+    repro.list_experiments("veldpaus1996")                # {'fig3': 'Euler at 100 Hz, ...', ...}
     out = repro.run("veldpaus1996", experiment="fig4", overrides=["model.k=1.0"])
     out.results["fig4"].data                         # the time series (pandas), .scalars, .status
     out.claims["fig4_circle_radius"]                 # value, paper, tolerance, status, weak, depends_on
@@ -50,7 +53,7 @@ class Reproduction:
     exit_code: int
 
 
-def papers() -> list[str]:
+def list_papers() -> list[str]:
     """The paper keys."""
     return sorted(p.stem for p in (CONF_DIR / "paper").glob("*.yaml") if p.stem != "all")
 
@@ -66,10 +69,10 @@ def _compose(overrides: list[str]) -> Any:
             raise UserError(hydra_message(exc)) from None
 
 
-def experiments(key: str) -> dict[str, str]:
+def list_experiments(key: str) -> dict[str, str]:
     """The experiments of a paper (bases and grids expanded): id -> description."""
-    if key not in papers():
-        raise UserError(f"unknown paper {key!r}; known: {', '.join(papers())}")
+    if key not in list_papers():
+        raise UserError(f"unknown paper {key!r}; known: {', '.join(list_papers())}")
     exps, _ = expand_experiments(_compose([f"paper={key}"]).paper)
     return {name: e.description for name, e in exps.items()}
 
@@ -78,8 +81,8 @@ def run(key: str, experiment: str | None = None, overrides: Sequence[str] = (),
         results_dir: str | Path | None = None, cache: bool = True, cache_dir: str | Path = ".repro-cache",
         sensitivity: bool = False, jobs: int = 0) -> Reproduction:
     """Plan, run and report one paper exactly as ``repro paper=<key> ...`` does (module docstring)."""
-    if key not in papers():
-        raise UserError(f"unknown paper {key!r}; known: {', '.join(papers())}")
+    if key not in list_papers():
+        raise UserError(f"unknown paper {key!r}; known: {', '.join(list_papers())}")
     folder = Path(results_dir) if results_dir is not None else Path(tempfile.mkdtemp(prefix="repro-"))
     task = [f"paper={key}", *overrides]
     settings = [f"results_dir={folder}", f"cache={str(cache).lower()}", f"cache_dir={cache_dir}",

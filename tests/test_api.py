@@ -11,11 +11,11 @@ from repro.errors import UserError
 
 
 def test_lists_papers_and_experiments() -> None:
-    assert repro.papers() == ["fat2010", "penafernandez_dcsv", "raouf2013", "tenbult1993", "veldpaus1996"]
-    exps = repro.experiments("tenbult1993")
+    assert repro.list_papers() == ["fat2010", "penafernandez_dcsv", "raouf2013", "tenbult1993", "veldpaus1996"]
+    exps = repro.list_experiments("tenbult1993")
     assert "sweep_k100" in exps and "_continuous" not in exps
     with pytest.raises(UserError, match="unknown paper"):
-        repro.experiments("nope")
+        repro.list_experiments("nope")
 
 
 def test_run_one_experiment_returns_data_verdicts_and_figures(tmp_path: Path) -> None:
