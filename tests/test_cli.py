@@ -32,10 +32,13 @@ def test_whole_paper_short_horizon(tmp_path: Path) -> None:
         assert (folder / "figures" / f"{fid}.png").stat().st_size > 10_000
     assert {e["status"] for e in metrics["experiments"].values()} == {"ok"}
     for name in metrics["experiments"]:
-        assert (folder / "data" / f"{name}.csv").exists()
+        assert (folder / "data" / f"{name}.csv.gz").exists() and (folder / "data" / f"{name}.json").exists()
         assert (folder / "config" / f"{name}.yaml").exists()
-    claims = {k: v for k, v in metrics.items() if isinstance(v, dict) and "status" in v}
+    claims = metrics["claims"]
     assert claims and all(v["status"] in {"pass", "fail", "not-reproducible"} for v in claims.values())
+    for entry in claims.values():  # the DESIGN.md "Results" contract
+        assert {"value", "paper", "tolerance", "status", "kind", "controls", "weak", "depends_on"} <= set(entry)
+    assert set(metrics["assumptions"]) and {"figures", "experiments", "summary"} <= set(metrics)
     report = (folder / "REPORT.md").read_text()
     assert "## Claims" in report and "![fig3](figures/fig3.png)" in report
     assert metrics["provenance"]["commit"]

@@ -1,4 +1,4 @@
-# Checkable statements of Pena Fernandez (JRC), sec. V. Metrics: repro.metrics.penafernandez_dcsv and
+# Checkable statements of Pena Fernandez (JRC), sec. V. Metrics: repro.papers.penafernandez_dcsv.metrics and
 # repro.metrics.common; tolerances are stated, never widened to pass. Causes of failures: NOTES.md.
 # kind: reproduction (default) or check (true by construction of our inputs, a threshold we chose, or a
 # numerics check). controls: plausible wrong readings under which the claim should fail (NOTES.md,

@@ -43,7 +43,7 @@ def test_fraction_within_counts_diverged_runs_as_outside():
 
 
 def test_tail_metrics_read_the_last_seconds_whatever_the_run_length():
-    from repro.metrics.tenbult1993 import tail_mean, tail_relative_error
+    from repro.papers.tenbult1993.metrics import tail_mean, tail_relative_error
     short = _res("a", 2.0)
     t = short.data["t"].to_numpy()
     assert tail_mean({"a": short}, "a", ["p3_hat", "p4_hat"], last=5.0) == pytest.approx(
@@ -54,7 +54,7 @@ def test_tail_metrics_read_the_last_seconds_whatever_the_run_length():
 
 
 def test_max_abs_spread_and_peak_abs():
-    from repro.metrics.tenbult1993 import max_abs_spread, peak_abs
+    from repro.papers.tenbult1993.metrics import max_abs_spread, peak_abs
     t = np.linspace(0.0, 50.0, 501)
     def run(name, amp):
         return Result(name, pd.DataFrame({"t": t, "e_s": amp * np.sin(t), "e_e": amp * np.cos(t),
@@ -67,7 +67,7 @@ def test_max_abs_spread_and_peak_abs():
 
 
 def test_max_estimate_variation_ratio_is_the_worst_pair():
-    from repro.metrics.tenbult1993 import estimate_variation_ratio, max_estimate_variation_ratio
+    from repro.papers.tenbult1993.metrics import estimate_variation_ratio, max_estimate_variation_ratio
     res = {"a": _res("a", 2.0), "b": _res("b", 4.0), "c": _res("c", 8.0)}
     # each run's estimates rise monotonically from 0 towards p: total variation = sum_i p_i (1 - e^{-50/tau})
     pairs = [["a", "b"], ["b", "c"]]
@@ -78,7 +78,7 @@ def test_max_estimate_variation_ratio_is_the_worst_pair():
 
 
 def test_max_estimate_error_ratio_over_fixed_times():
-    from repro.metrics.tenbult1993 import max_estimate_error_ratio
+    from repro.papers.tenbult1993.metrics import max_estimate_error_ratio
     res = {"a": _res("a", 2.0), "b": _res("b", 4.0)}
     true = [3.0, 3.0, 15.0, 5.0]
     # ||p^(t) - p|| = ||p|| e^{-t/tau}: the ratio e^{-t/2} / e^{-t/4} = e^{-t/4} is largest at the first time
