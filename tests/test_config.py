@@ -45,14 +45,17 @@ def test_paper_composes_with_all_groups() -> None:
 def test_experiment_overrides_then_command_line() -> None:
     """An experiment's overrides apply, and a command-line override of the same key wins."""
     base = cfg("paper=veldpaus1996")
-    planned = make_plan(base, ["integrator.dt=0.005", "model.k=1.0"]).runs
+    # the experiments' own runs (a negative control's overrides come after the command line's)
+    planned = {k: r for k, r in make_plan(base, ["integrator.dt=0.005", "model.k=1.0"]).runs.items()
+               if r.role == "experiment"}
     assert planned["fig5"].cfg.integrator._target_.endswith("AdaptiveRK")
     assert planned["fig3"].cfg.integrator._target_.endswith("Euler")
     assert all(p.cfg.integrator.dt == 0.005 for p in planned.values() if p.kind == "simulate")
-    assert all(p.cfg.model.k == 1.0 for p in planned.values() if p.role == "experiment")
+    assert all(p.cfg.model.k == 1.0 for p in planned.values())
     assert planned["fig8"].cfg.sim.duration == 40.0
     swapped = make_plan(base, ["integrator=rk4"]).runs
-    assert all(p.cfg.integrator._target_.endswith("RK4") for p in swapped.values())
+    assert all(p.cfg.integrator._target_.endswith("RK4") for p in swapped.values()
+               if p.role == "experiment" and p.kind == "simulate")
 
 
 def test_merge_overrides_later_wins_and_hydra_keys_are_dropped() -> None:

@@ -2,7 +2,10 @@
 
 Compared, per paper: the figure ids, every experiment's status, every claim's status and value and its
 status under each negative control, and the committed data every figure and claim reads (the series at
-the committed resolution). A stale or unregenerable figure, claim or data file fails here.
+the committed resolution). A stale or unregenerable figure, claim or data file fails here. Data are
+compared to 1e-4 relative, and absolutely to 1e-6 of the column's size but never below 1e-12: some
+columns are rounding-level by construction (penafernandez_dcsv's printed fig. 6 formula, ~1e-14), and
+their last digits follow the BLAS build and thread count.
 """
 
 from __future__ import annotations
@@ -55,5 +58,5 @@ def test_paper_regenerates_as_committed(key: str, tmp_path: Path) -> None:
         for col in old.columns:
             a, b = old[col].to_numpy(dtype=float), new[col].to_numpy(dtype=float)
             scale = float(np.nanmax(np.abs(a))) if np.isfinite(a).any() else 1.0
-            np.testing.assert_allclose(b, a, rtol=1e-4, atol=1e-6 * max(scale, 1e-12), equal_nan=True,
+            np.testing.assert_allclose(b, a, rtol=1e-4, atol=max(1e-6 * scale, 1e-12), equal_nan=True,
                                        err_msg=f"{name}: {col}")
