@@ -125,7 +125,7 @@ def execute(plan: Plan, cache: ResultCache | None, jobs: int = 0, progress: Prog
         # Ctrl-C (or a failure here): stop the workers now rather than wait for their runs
         for process in list(getattr(pool, "_processes", {}).values()):
             process.terminate()
-        pool.shutdown(wait=False, cancel_futures=True)
+        pool.shutdown(wait=True, cancel_futures=True)  # the workers are gone: this returns at once
         raise
     pool.shutdown()
     return out
