@@ -5,7 +5,8 @@ status under each negative control, and the committed data every figure and clai
 the committed resolution). A stale or unregenerable figure, claim or data file fails here. Data are
 compared to 1e-4 relative, and absolutely to 1e-6 of the column's size but never below 1e-12: some
 columns are rounding-level by construction (penafernandez_dcsv's printed fig. 6 formula, ~1e-14), and
-their last digits follow the BLAS build and thread count.
+their last digits follow the BLAS build and thread count. Wall-clock columns (the MPC's step times) are
+measurements of the machine, not results, and are not compared.
 """
 
 from __future__ import annotations
@@ -21,6 +22,8 @@ import pytest
 
 ROOT = Path(__file__).resolve().parents[1]
 PAPERS = sorted(p.stem for p in (ROOT / "conf" / "paper").glob("*.yaml") if p.stem != "all")
+#: columns that are wall-clock measurements (the MPC's per-step times), not results: not compared
+TIMINGS = ("wall", "solve_time")
 
 
 def _claims(metrics: dict) -> dict:
@@ -56,6 +59,8 @@ def test_paper_regenerates_as_committed(key: str, tmp_path: Path) -> None:
         assert list(new.columns) == list(old.columns), name
         assert len(new) == len(old), name
         for col in old.columns:
+            if any(t in col for t in TIMINGS):
+                continue
             a, b = old[col].to_numpy(dtype=float), new[col].to_numpy(dtype=float)
             scale = float(np.nanmax(np.abs(a))) if np.isfinite(a).any() else 1.0
             np.testing.assert_allclose(b, a, rtol=1e-4, atol=max(1e-6 * scale, 1e-12), equal_nan=True,
