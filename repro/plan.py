@@ -91,7 +91,6 @@ def _override(key: str, value: Any) -> str:
 def expand_experiments(paper: DictConfig) -> tuple[dict[str, Experiment], dict[str, list[str]]]:
     """The paper's runnable experiments (bases resolved, grids expanded) and its grids (name -> ids)."""
     specs = {str(k): v for k, v in paper.experiments.items()}
-    resolved: dict[str, tuple[str | None, list[str], str | None, dict[str, list[Any]]]] = {}
 
     def resolve(name: str, chain: tuple[str, ...] = ()) -> tuple[str | None, list[str], str | None]:
         if name in chain:

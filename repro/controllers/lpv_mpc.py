@@ -46,7 +46,7 @@ from typing import Any, Sequence
 
 import numpy as np
 
-from repro.analysis.lpv import barycentric, combine, discretize, scheduling_bounds
+from repro.analysis.lpv import barycentric, discretize, scheduling_bounds
 from repro.analysis.polya import implied_rows, multinomial, polya_cvxpy_constraints, polya_transform
 from repro.controllers.aux02 import auxiliary_law, check_gains, inner_loop, pose, task_state
 from repro.controllers.base import ContinuousLaw, ControlOutput

@@ -4,7 +4,6 @@ from __future__ import annotations
 
 from collections.abc import Iterator
 
-import numpy as np
 import pytest
 from hydra import compose, initialize_config_dir
 from numpy.testing import assert_allclose
