@@ -52,14 +52,20 @@ def code_digest() -> str:
 
 
 def dependency_versions() -> dict[str, str]:
-    """Versions of Python and the numerical dependencies."""
-    versions = {"python": sys.version.split()[0]}
+    """Versions of Python and the numerical dependencies (a fresh copy of what a process reads once:
+    reading a package's metadata costs ~2 ms, and every content address needs all of them)."""
+    return dict(_dependency_versions())
+
+
+@lru_cache(maxsize=1)
+def _dependency_versions() -> tuple[tuple[str, str], ...]:
+    versions = [("python", sys.version.split()[0])]
     for pkg in _DEPENDENCIES:
         try:
-            versions[pkg] = metadata.version(pkg)
+            versions.append((pkg, metadata.version(pkg)))
         except metadata.PackageNotFoundError:
-            versions[pkg] = "absent"
-    return versions
+            versions.append((pkg, "absent"))
+    return tuple(versions)
 
 
 @dataclass(frozen=True)

@@ -16,6 +16,7 @@ import shlex
 import sys
 import time
 from pathlib import Path
+from typing import Mapping
 
 import hydra
 import yaml
@@ -30,10 +31,11 @@ from repro import report
 from repro.cache import ResultCache
 from repro.config.schema import register
 from repro.errors import EXIT_BAD_INPUT, EXIT_INTERNAL, EXIT_INTERRUPTED, EXIT_OK, UserError, describe
-from repro.plan import make_plan
+from repro.figure_store import FigureStore
+from repro.plan import Plan, make_plan
 from repro.preflight import check_overrides, check_writable, hydra_message, overrides_of
 from repro.results import Result
-from repro.runner import execute
+from repro.runner import DoneFn, Ran, execute, execute_all
 from repro.sweep import RESULTS_POINTER, write_job_status
 
 CONF_DIR = Path(__file__).resolve().parents[1] / "conf"
@@ -69,25 +71,28 @@ def papers() -> list[str]:
     return sorted(p.stem for p in (CONF_DIR / "paper").glob("*.yaml") if p.stem != "all")
 
 
-def run_paper(cfg: DictConfig, task: list[str]) -> report.Outcome:
-    """Plan (every check), run (or take from the cache) and report one paper."""
-    planned = make_plan(cfg, task)
+def _announce(planned: Plan) -> None:
     roles = {r: sum(run.role == r for run in planned.compute) for r in ("experiment", "control", "alternative")}
     _log(f"{planned.key}: {len(planned.selected)} experiment(s), {roles['control']} control run(s)"
          + (f", {roles['alternative']} alternative run(s)" if planned.sensitivity else ""))
-    cache = ResultCache(Path(str(cfg.cache_dir))) if cfg.cache else None
-    progress = Progress()
 
+
+def _done(progress: Progress) -> DoneFn:
     def done(run_id: str, res: Result, source: str, count: int, total: int) -> None:
         progress.clear()
         _log(f"  [{count}/{total}] {run_id}: {res.status} in {res.wall_s:.2f} s, {source}"
              + (f" ({res.message})" if res.message else ""))
+    return done
 
-    ran = execute(planned, cache, int(cfg.jobs), progress, done)
-    progress.clear()
+
+def _report(cfg: DictConfig, task: list[str], planned: Plan, ran: Mapping[str, Ran]) -> report.Outcome:
+    """Write one paper's results folder and say what it holds."""
     command = "repro " + " ".join(shlex.quote(o) for o in task)
     outcome = report.write(planned, {k: v.result for k, v in ran.items()},
-                           {k: v.source for k, v in ran.items()}, Path(str(cfg.results_dir)), command)
+                           {k: v.source for k, v in ran.items()}, Path(str(cfg.results_dir)), command,
+                           FigureStore.beside(Path(str(cfg.cache_dir))) if cfg.cache else None)
+    drawn = len(planned.figures) - len(outcome.figures_reused) - len(outcome.figures_failed)
+    _log(f"figures: {drawn} drawn, {len(outcome.figures_reused)} unchanged (taken from the figure store)")
     _log(f"wrote {outcome.folder}/REPORT.md; claims: {report.summary_line(outcome.counts)}")
     if outcome.claims_failed:
         _log(f"failing claims: {', '.join(outcome.claims_failed)} (causes in the report)")
@@ -98,18 +103,39 @@ def run_paper(cfg: DictConfig, task: list[str]) -> report.Outcome:
     return outcome
 
 
+def run_paper(cfg: DictConfig, task: list[str]) -> report.Outcome:
+    """Plan (every check), run (or take from the cache) and report one paper."""
+    planned = make_plan(cfg, task)
+    _announce(planned)
+    cache = ResultCache(Path(str(cfg.cache_dir))) if cfg.cache else None
+    progress = Progress()
+    ran = execute(planned, cache, int(cfg.jobs), progress, _done(progress))
+    progress.clear()
+    return _report(cfg, task, planned, ran)
+
+
 def run_all(cfg: DictConfig, task: list[str]) -> int:
-    """Every paper in turn (each plans before it runs), then results/README.md; the worst exit status."""
+    """Every paper: all of them planned first (every check of every paper before any work), their runs
+    in one pool of workers, then each paper's report and results/README.md; the worst exit status."""
     if cfg.experiment is not None:
         raise UserError("experiment= names an experiment of one paper; use it with paper=<key>")
     keep = [o for o in task if not o.startswith("paper=")]
     settings = [f"results_dir={cfg.results_dir}", f"cache={str(bool(cfg.cache)).lower()}",
                 f"cache_dir={cfg.cache_dir}", f"sensitivity={str(bool(cfg.sensitivity)).lower()}",
                 f"jobs={int(cfg.jobs)}", f"max_samples={int(cfg.max_samples)}"]
-    codes = []
+    plans, tasks, cfgs = [], [], []
     for key in papers():
         paper_cfg = compose(config_name="config", overrides=[f"paper={key}", *keep, *settings])
-        codes.append(run_paper(paper_cfg, [f"paper={key}", *keep]).exit_code)
+        paper_task = [f"paper={key}", *keep]
+        plans.append(make_plan(paper_cfg, paper_task))
+        tasks.append(paper_task)
+        cfgs.append(paper_cfg)
+        _announce(plans[-1])
+    cache = ResultCache(Path(str(cfg.cache_dir))) if cfg.cache else None
+    progress = Progress()
+    ran = execute_all(plans, cache, int(cfg.jobs), progress, _done(progress))
+    progress.clear()
+    codes = [_report(c, t, p, r).exit_code for c, t, p, r in zip(cfgs, tasks, plans, ran)]
     index = report.write_index(Path(str(cfg.results_dir)), papers())
     _log(f"wrote {index}")
     return max(codes, default=0)

@@ -28,7 +28,7 @@ from typing import Any, Iterable, Mapping
 from hydra import compose
 from hydra.core.override_parser.overrides_parser import OverridesParser
 from hydra.errors import HydraException, InstantiationException
-from omegaconf import DictConfig, OmegaConf
+from omegaconf import DictConfig, OmegaConf, open_dict
 from omegaconf.errors import OmegaConfBaseException
 
 from repro.cache import CacheKey
@@ -174,9 +174,12 @@ class Run:
     grid: tuple[tuple[str, Any], ...] = ()
     role: str = "experiment"  # "experiment", "control" or "alternative"
     overrides: tuple[str, ...] = ()  # the experiment's own (bases and grid expanded)
+    #: the content address, computed once (resolving a config costs ~10 ms and a plan asks often)
+    key: CacheKey | None = field(default=None, compare=False, repr=False)
 
     def resolved(self) -> dict[str, Any]:
-        """The run's resolved config without the paper's declarations and the run keys."""
+        """The run's resolved config without the paper's declarations (a run's config has none; popped
+        for configs composed elsewhere) and the run keys."""
         data = OmegaConf.to_container(self.cfg, resolve=True)
         assert isinstance(data, dict)
         data.pop("paper", None)
@@ -186,8 +189,12 @@ class Run:
         return data
 
     def cache_key(self) -> CacheKey:
-        """The content address of the run's Result."""
-        return CacheKey.of(self.experiment, self.resolved())
+        """The content address of the run's Result (memoised: a Run's config is not changed after it is
+        built)."""
+        if self.key is None:
+            object.__setattr__(self, "key", CacheKey.of(self.experiment, self.resolved()))
+        assert self.key is not None
+        return self.key
 
 
 def _cause(exc: BaseException) -> str:
@@ -208,6 +215,8 @@ def _is_value(override: str) -> bool:
     if override.startswith(("+", "~")) or "=" not in override:
         return False
     key = override.split("=", 1)[0]
+    if "/" in key or "@" in key:  # a nested group or a package
+        return False
     return "." in key and key.split(".", 1)[0] not in ("hydra", "paper") or \
         ("." not in key and key not in _GROUPS and key not in RUN_KEYS)
 
@@ -224,31 +233,68 @@ class _Composer:
         self.store = store
         self._cfg: dict[tuple[str, tuple[str, ...]], DictConfig] = {}
         self._declared: dict[str, Declared] = {}
+        self._keys: dict[tuple[str, int], CacheKey] = {}
+        self._groups: dict[tuple[str, ...], DictConfig] = {}
 
     def compose(self, name: str, more: tuple[str, ...] = (), where: str = "") -> DictConfig:
         key = (name, more)
         if key not in self._cfg:
             try:
                 self._cfg[key] = self._values_on(name, more) if more and all(map(_is_value, more)) \
-                    else self._compose(name, more)
+                    else self._split(name, more)
             except (HydraException, OmegaConfBaseException) as exc:
                 raise UserError(f"{where or 'experiment ' + repr(name)}: {_cause(exc)}") from None
         return self._cfg[key]
 
-    def _compose(self, name: str, more: tuple[str, ...]) -> DictConfig:
+    def _merged(self, name: str, more: tuple[str, ...]) -> list[str]:
         exp = self.experiments[name]
-        merged = merge_overrides([f"paper={self.key}", *exp.overrides], [*self.extra, *more])
-        return compose(config_name="config", overrides=merged)
+        return merge_overrides([f"paper={self.key}", *exp.overrides], [*self.extra, *more])
+
+    def _compose(self, name: str, more: tuple[str, ...]) -> DictConfig:
+        """Hydra's composition of the merged override list: the reference the fast paths equal (with its
+        ``paper`` node, which the runs' configs leave to the Plan)."""
+        return compose(config_name="config", overrides=self._merged(name, more))
+
+    def _split(self, name: str, more: tuple[str, ...]) -> DictConfig:
+        """Hydra composes the group choices (memoised: most experiments of a paper share them), and the
+        value overrides are set on a copy in their order, as Hydra applies them after the defaults (equal
+        to :meth:`_compose`, tested for every experiment of every paper; a composition costs ~0.5 s)."""
+        merged = self._merged(name, more)
+        groups = tuple(o for o in merged if not _is_value(o))
+        if groups not in self._groups:
+            base = compose(config_name="config", overrides=list(groups))
+            with open_dict(base):
+                # the paper's declarations are the Plan's (Plan.paper), not part of a run: without them a
+                # run's config is a tenth of the size, and so is every copy of it
+                base.pop("paper")
+            self._groups[groups] = base
+        return self._set(self._groups[groups], [o for o in merged if _is_value(o)])
 
     def _values_on(self, name: str, more: tuple[str, ...]) -> DictConfig:
         """The experiment's composed config with value overrides set on a copy: what Hydra's compose of
         the merged override list gives (the same parser, the schema's types and key checks), without a
         full composition per control or alternative (tested against compose)."""
-        cfg = copy.deepcopy(self.compose(name))
-        for override in more:
+        return self._set(self.compose(name), more)
+
+    @staticmethod
+    def _set(base: DictConfig, overrides: Iterable[str]) -> DictConfig:
+        cfg = copy.deepcopy(base)
+        for override in overrides:
             parsed = _PARSER.parse_override(override)
             OmegaConf.update(cfg, parsed.key_or_group, parsed.value(), merge=False)
         return cfg
+
+    def run(self, run_id: str, name: str, more: tuple[str, ...], role: str, where: str) -> Run:
+        """The Run of experiment ``name`` under the overrides ``more``, its content address computed once
+        per distinct composition (a plan builds the same one for many claims)."""
+        exp = self.experiments[name]
+        cfg = self.compose(name, more, where)
+        memo = (name, id(cfg))  # compose() keeps cfg alive, so its id is stable
+        if memo not in self._keys:
+            self._keys[memo] = Run(run_id, name, exp.kind, cfg, exp.expect, exp.grid, role,
+                                   exp.overrides).cache_key()
+        return Run(run_id, name, exp.kind, cfg, exp.expect, exp.grid, role, exp.overrides,
+                   self._keys[memo])
 
     def declare(self, run: Run, where: str) -> Declared:
         key = run.cache_key()
@@ -419,9 +465,7 @@ def make_plan(cfg: DictConfig, task_overrides: Iterable[str]) -> Plan:
     runs: dict[str, Run] = {}
     declared: dict[str, Declared] = {}
     for name in selected:
-        exp = experiments[name]
-        run = Run(name, name, exp.kind, composer.compose(name), exp.expect, exp.grid, "experiment",
-                  exp.overrides)
+        run = composer.run(name, name, (), "experiment", "")
         declared[name] = composer.declare(run, f"experiment {name!r}")
         runs[name] = run
 
@@ -464,10 +508,8 @@ def make_plan(cfg: DictConfig, task_overrides: Iterable[str]) -> Plan:
             mapping = {}
             changed = False
             for name in names:
-                exp = experiments[name]
-                run = Run(f"{name}@control:{control.id}", name, exp.kind,
-                          composer.compose(name, control.overrides, cwhere), exp.expect, exp.grid, "control",
-                          exp.overrides)
+                run = composer.run(f"{name}@control:{control.id}", name, control.overrides, "control",
+                                   cwhere)
                 changed |= run.cache_key().config != runs[name].cache_key().config
                 composer.declare(run, cwhere)
                 runs.setdefault(run.id, run)
@@ -481,9 +523,9 @@ def make_plan(cfg: DictConfig, task_overrides: Iterable[str]) -> Plan:
                 awhere = f"paper.assumptions.{assumption.id}.alternatives.{alt}"
                 mapping = {}
                 for name in names:
-                    exp = experiments[name]
                     try:
-                        alt_cfg = composer.compose(name, overrides, awhere)
+                        run = composer.run(f"{name}@alt:{assumption.id}/{alt}", name, overrides,
+                                           "alternative", awhere)
                     except UserError:
                         # the reading is about a part this experiment does not have (a key of another
                         # controller): it does not touch it; an alternative that touches no experiment of
@@ -491,8 +533,6 @@ def make_plan(cfg: DictConfig, task_overrides: Iterable[str]) -> Plan:
                         mapping[name] = name
                         continue
                     applied.add((assumption.id, alt))
-                    run = Run(f"{name}@alt:{assumption.id}/{alt}", name, exp.kind, alt_cfg, exp.expect,
-                              exp.grid, "alternative", exp.overrides)
                     if run.cache_key().config == runs[name].cache_key().config:
                         mapping[name] = name  # the alternative does not touch this experiment
                         continue

@@ -24,8 +24,10 @@ from repro.cache import dependency_versions
 from repro.claims import describe_tolerance
 from repro.committed import load_committed, save_committed
 from repro.errors import EXIT_CLAIMS_DIFFER, EXIT_EXPERIMENT_FAILED, EXIT_OK
+from repro.figure_store import FigureStore, figure_key
 from repro.metrics import metric_inputs
 from repro.plan import Plan
+from repro.plotting import KEEP_FIGURES
 from repro.registry import get_figure_kind
 from repro.results import AtomicFolder, Result, to_json
 from repro.sensitivity import write_sensitivity
@@ -43,6 +45,7 @@ class Outcome:
     claims_failed: list[str]  # claims evaluated in this run that fail
     counts: Counts
     figures_failed: tuple[str, ...] = ()
+    figures_reused: tuple[str, ...] = ()  # copied from the figure store, not drawn
 
     @property
     def exit_code(self) -> int:
@@ -135,8 +138,9 @@ def committed_columns(plan: Plan) -> dict[str, set[str] | None]:
 
 
 def write(plan: Plan, ran: Mapping[str, Result], sources: Mapping[str, str], results_dir: Path,
-          command: str) -> Outcome:
-    """Write the paper's results folder (module docstring)."""
+          command: str, figures: FigureStore | None = None) -> Outcome:
+    """Write the paper's results folder (module docstring); a figure whose content address is in
+    ``figures`` is copied from there instead of drawn."""
     folder = Path(results_dir) / plan.key
     baseline = {name: ran[name] for name in plan.selected if name in ran}
     with AtomicFolder(folder, keep=plan.partial) as tmp:
@@ -153,6 +157,7 @@ def write(plan: Plan, ran: Mapping[str, Result], sources: Mapping[str, str], res
         (tmp / "figures").mkdir(exist_ok=True)
         captions: dict[str, list[str]] = dict(old.get("figure_notes", {}))
         figures_failed: list[str] = []
+        reused: list[str] = []
         for fid, spec in plan.figures.items():
             names = spec["experiments"] + [r for p in spec.get("panels") or [] for r in p.get("runs") or []]
             missing = [n for n in names if n not in drawable or drawable[n].data.empty]
@@ -160,12 +165,25 @@ def write(plan: Plan, ran: Mapping[str, Result], sources: Mapping[str, str], res
                 captions[fid] = [f"not drawn: no data for {', '.join(missing)}"]
                 (tmp / "figures" / f"{fid}.png").unlink(missing_ok=True)
                 continue
+            dest = tmp / "figures" / f"{fid}.png"
+            # only figures of runs with a content address (this run's, not the committed data) are kept
+            # and only when the caller does not want the figure objects themselves (repro.api)
+            fkey = figure_key(fid, spec, {n: plan.runs[n].cache_key() for n in names}) \
+                if figures is not None and KEEP_FIGURES.get() is None and all(n in baseline for n in names) \
+                else None
+            stored = figures.get(fkey, dest) if figures is not None and fkey is not None else None
+            if stored is not None:
+                captions[fid] = stored
+                reused.append(fid)
+                continue
             try:
-                captions[fid] = get_figure_kind(str(spec.get("kind", "panels"))).draw(
-                    spec, drawable, tmp / "figures" / f"{fid}.png")
+                captions[fid] = get_figure_kind(str(spec.get("kind", "panels"))).draw(spec, drawable, dest)
             except Exception as exc:  # noqa: BLE001 - a figure that cannot be drawn is reported
                 figures_failed.append(fid)
                 captions[fid] = [f"not drawn: {type(exc).__name__}: {exc}"]
+                continue
+            if figures is not None and fkey is not None:
+                figures.put(fkey, dest, captions[fid])
         entries = judge_all(plan, ran)
         old_claims = old.get("claims", {})
         claims: dict[str, dict[str, Any]] = {}
@@ -205,13 +223,13 @@ def write(plan: Plan, ran: Mapping[str, Result], sources: Mapping[str, str], res
             (tmp / "config" / f"{name}.yaml").write_text(
                 yaml.safe_dump(plan.runs[name].resolved(), sort_keys=False))
         if plan.assumptions and plan.judged:
-            write_sensitivity(plan, claims, tmp)
+            write_sensitivity(plan, claims, tmp, figures)
         (tmp / "REPORT.md").write_text(report_text(plan, claims, total, assumptions, captions, provenance,
                                                    experiments))
     not_ok = [n for n, r in baseline.items()
               if r.status == "failed" or (r.status == "diverged" and r.expect != "diverged")]
     failed = [cid for cid, e in claims.items() if e.get("evaluated") and e["status"] == "fail"]
-    return Outcome(folder, not_ok, failed, total, tuple(figures_failed))
+    return Outcome(folder, not_ok, failed, total, tuple(figures_failed), tuple(reused))
 
 
 def _tol(e: Mapping[str, Any]) -> str:

@@ -16,7 +16,7 @@ import time
 import traceback
 from concurrent.futures import Future, ProcessPoolExecutor, as_completed
 from dataclasses import dataclass
-from typing import Callable
+from typing import Callable, Sequence
 
 import pandas as pd
 from omegaconf import OmegaConf
@@ -79,48 +79,67 @@ def jobs_for(requested: int, n_runs: int) -> int:
 def execute(plan: Plan, cache: ResultCache | None, jobs: int = 0, progress: ProgressFn | None = None,
             done: DoneFn | None = None) -> dict[str, Ran]:
     """Every run of the plan: from the cache, or computed (module docstring)."""
-    out: dict[str, Ran] = {}
-    for run in plan.lookup_only:
-        if cache is not None:
-            found = cache.get(_scope(plan, run), run.cache_key())
-            if found.result is not None:
-                out[run.id] = Ran(_finish(run, found.result), found.reason)
-    compute = plan.compute
-    total = len(compute)
-    keys: dict[str, CacheKey] = {}
-    reasons: dict[str, str] = {}
-    todo: dict[str, list[Run]] = {}  # content address -> the runs that share it
-    for run in compute:
-        keys[run.id] = key = run.cache_key()
-        found = cache.get(_scope(plan, run), key) if cache is not None else None
-        if found is not None and found.result is not None:
-            out[run.id] = Ran(_finish(run, found.result), found.reason)
-            if done is not None:
-                done(run.id, out[run.id].result, found.reason, len(out), total)
-            continue
-        reasons[run.id] = found.reason if found is not None else "computed: cache=false"
-        todo.setdefault(key.value, []).append(run)
+    return execute_all([plan], cache, jobs, progress, done)[0]
 
-    def store(run: Run, res: Result) -> None:
+
+def execute_all(plans: Sequence[Plan], cache: ResultCache | None, jobs: int = 0,
+                progress: ProgressFn | None = None, done: DoneFn | None = None) -> list[dict[str, Ran]]:
+    """The runs of several plans (``paper=all``) in one pool of workers, so that no core waits for the
+    slowest run of one paper while another paper's runs queue; per plan, what :func:`execute` returns.
+    With more than one plan, ``done`` and ``progress`` name a run ``<paper>/<run id>``."""
+    outs: list[dict[str, Ran]] = [{} for _ in plans]
+    many = len(plans) > 1
+
+    def label(i: int, run: Run) -> str:
+        return f"{plans[i].key}/{run.id}" if many else run.id
+
+    for i, plan in enumerate(plans):
+        for run in plan.lookup_only:
+            if cache is not None:
+                found = cache.get(_scope(plan, run), run.cache_key())
+                if found.result is not None:
+                    outs[i][run.id] = Ran(_finish(run, found.result), found.reason)
+    total = sum(len(plan.compute) for plan in plans)
+    count = 0
+    reasons: dict[tuple[int, str], str] = {}
+    todo: dict[str, list[tuple[int, Run]]] = {}  # content address -> the runs that share it
+
+    def finished(i: int, run: Run, ran: Ran) -> None:
+        nonlocal count
+        outs[i][run.id] = ran
+        count += 1
+        if done is not None:
+            done(label(i, run), ran.result, ran.source, count, total)
+
+    for i, plan in enumerate(plans):
+        for run in plan.compute:
+            found = cache.get(_scope(plan, run), run.cache_key()) if cache is not None else None
+            if found is not None and found.result is not None:
+                finished(i, run, Ran(_finish(run, found.result), found.reason))
+                continue
+            reasons[(i, run.id)] = found.reason if found is not None else "computed: cache=false"
+            todo.setdefault(run.cache_key().value, []).append((i, run))
+
+    def store(i: int, run: Run, res: Result) -> None:
         if cache is not None:
-            cache.put(_scope(plan, run), keys[run.id], res)
-        for other in todo[keys[run.id].value]:
-            out[other.id] = Ran(_finish(other, res), reasons[other.id])
-            if done is not None:
-                done(other.id, out[other.id].result, reasons[other.id], len(out), total)
+            cache.put(_scope(plans[i], run), run.cache_key(), res)
+        for j, other in todo[run.cache_key().value]:
+            finished(j, other, Ran(_finish(other, res), reasons[(j, other.id)]))
 
     first = [group[0] for group in todo.values()]
     workers = jobs_for(jobs, len(first))
     if workers <= 1:
-        for run in first:
-            store(run, run_one(run, progress))
-        return out
+        for i, run in first:
+            report = None if progress is None else (lambda rid, t, i=i, run=run: progress(label(i, run), t))
+            store(i, run, run_one(run, report))
+        return outs
     context = multiprocessing.get_context("fork" if sys.platform.startswith("linux") else "spawn")
     pool = ProcessPoolExecutor(max_workers=workers, mp_context=context, initializer=_ignore_sigint)
     try:
-        futures: dict[Future[Result], Run] = {pool.submit(_child, _portable(run)): run for run in first}
+        futures: dict[Future[Result], tuple[int, Run]] = {pool.submit(_child, _portable(run)): (i, run)
+                                                          for i, run in first}
         for future in as_completed(futures):
-            store(futures[future], future.result())
+            store(*futures[future], future.result())
     except BaseException:
         # Ctrl-C (or a failure here): stop the workers now rather than wait for their runs
         for process in list(getattr(pool, "_processes", {}).values()):
@@ -128,7 +147,7 @@ def execute(plan: Plan, cache: ResultCache | None, jobs: int = 0, progress: Prog
         pool.shutdown(wait=True, cancel_futures=True)  # the workers are gone: this returns at once
         raise
     pool.shutdown()
-    return out
+    return outs
 
 
 def _ignore_sigint() -> None:

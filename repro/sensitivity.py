@@ -6,6 +6,7 @@ Reads the claims' entries only (their ``alternatives``: "assumption/alternative"
 
 from __future__ import annotations
 
+import hashlib
 from pathlib import Path
 from typing import Any, Mapping
 
@@ -16,6 +17,8 @@ import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 from matplotlib.colors import ListedColormap  # noqa: E402
 
+from repro.cache import canonical, code_digest  # noqa: E402
+from repro.figure_store import FigureStore  # noqa: E402
 from repro.plan import Plan  # noqa: E402
 
 _CODE = {"pass": 2, "fail": 0, "not run": 1}
@@ -30,8 +33,10 @@ def _fmt(value: Any) -> str:
     return "-" if value is None else (f"{value:.4g}" if isinstance(value, float) else str(value))
 
 
-def write_sensitivity(plan: Plan, claims: Mapping[str, Mapping[str, Any]], folder: Path) -> None:
-    """Write SENSITIVITY.md and figures/sensitivity.png under ``folder``."""
+def write_sensitivity(plan: Plan, claims: Mapping[str, Mapping[str, Any]], folder: Path,
+                      figures: FigureStore | None = None) -> None:
+    """Write SENSITIVITY.md and figures/sensitivity.png under ``folder`` (the figure copied from
+    ``figures`` when one was drawn before from the same matrix)."""
     cols = columns(plan)
     rows = [cid for cid in claims if cid in plan.judged and claims[cid].get("evaluated", True)]
     lines = [f"# Sensitivity: {plan.paper.title}", "",
@@ -61,6 +66,14 @@ def write_sensitivity(plan: Plan, claims: Mapping[str, Mapping[str, Any]], folde
     (folder / "SENSITIVITY.md").write_text("\n".join(lines) + "\n")
     if not rows or not cols:
         return
+    flips = [[(claims[cid].get("alternatives") or {}).get(col, {}).get("status") for col in cols] for cid in rows]
+    key = hashlib.sha256(canonical({"rows": rows, "cols": cols, "matrix": matrix.tolist(), "flips": flips,
+                                    "base": [claims[cid]["status"] for cid in rows],
+                                    "code": code_digest()}).encode()).hexdigest()
+    dest = folder / "figures" / "sensitivity.png"
+    dest.parent.mkdir(exist_ok=True)
+    if figures is not None and figures.get(key, dest) is not None:
+        return
     label = max(len(r) for r in rows)
     fig, ax = plt.subplots(figsize=(2.5 + 0.08 * label + 0.5 * len(cols),
                                     2.4 + 0.26 * len(rows) + 0.07 * max(len(c) for c in cols)))
@@ -75,6 +88,7 @@ def write_sensitivity(plan: Plan, claims: Mapping[str, Mapping[str, Any]], folde
     ax.set_yticks(range(len(rows)), rows, fontsize=7)
     ax.set_title("claims under alternative readings (green pass, red fail, grey not evaluated)", fontsize=8)
     fig.tight_layout()
-    (folder / "figures").mkdir(exist_ok=True)
-    fig.savefig(folder / "figures" / "sensitivity.png", dpi=100)
+    fig.savefig(dest, dpi=100)
     plt.close(fig)
+    if figures is not None:
+        figures.put(key, dest, [])

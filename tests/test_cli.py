@@ -93,12 +93,18 @@ def test_second_run_is_taken_from_the_cache(tmp_path: Path) -> None:
     args = ("experiment=fig3", "sim.duration=0.5", f"results_dir={tmp_path}")
     first = repro(*args)
     assert "fig3: ok" in first.stderr and "cached" not in first.stderr
+    assert "figures: 1 drawn, 0 unchanged" in first.stderr, first.stderr
+    png = tmp_path / "veldpaus1996" / "figures" / "fig3.png"
+    drawn = png.read_bytes()
     second = repro(*args)
     assert "cached (key" in second.stderr, second.stderr
+    assert "figures: 0 drawn, 1 unchanged" in second.stderr, second.stderr
+    assert png.read_bytes() == drawn
     metrics = json.loads((tmp_path / "veldpaus1996" / "metrics.json").read_text())
     assert metrics["experiments"]["fig3"]["source"].startswith("cached")
     changed = repro(*args, "model.k=0.3")
     assert "config changed" in changed.stderr, changed.stderr
+    assert "figures: 1 drawn, 0 unchanged" in changed.stderr, changed.stderr
     forced = repro(*args, "cache=false")
     assert "computed: cache=false" in forced.stderr
 

@@ -146,6 +146,25 @@ def test_value_overrides_on_a_copy_equal_a_full_composition() -> None:
                 continue
             fast = OmegaConf.to_container(composer.compose(run.experiment, more), resolve=True)
             full = OmegaConf.to_container(composer._compose(run.experiment, more), resolve=True)
+            full.pop("paper")
             assert fast == full, (key, run.id)
             checked += 1
         assert checked > 5, key
+
+
+def test_split_composition_equals_hydra_for_every_experiment() -> None:
+    """Each experiment's config is Hydra's composition of its group choices with its value overrides set
+    on a copy; for every experiment of every paper (and an override that adds a key) that equals Hydra's
+    compose of the whole merged override list."""
+    from repro.plan import _Composer
+
+    for key in ("veldpaus1996", "tenbult1993", "raouf2013", "fat2010", "penafernandez_dcsv"):
+        plan = make_plan(cfg(f"paper={key}"), [f"paper={key}"])
+        composer = _Composer(key, plan.experiments, ["model.k=1.0"] if key == "veldpaus1996" else [],
+                             10**9)
+        for name in plan.experiments:
+            fast = OmegaConf.to_container(composer.compose(name), resolve=True)
+            full = OmegaConf.to_container(composer._compose(name, ()), resolve=True)
+            assert full.pop("paper")["key"] == key and "paper" not in fast  # the Plan's, not a run's
+            assert fast == full, (key, name)
+        assert len(composer._groups) < len(plan.experiments), key  # shared group compositions

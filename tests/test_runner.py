@@ -1,0 +1,63 @@
+"""The run stage: the runs of several papers in one pool give what each paper's runs give alone, in one
+process (bit for bit), and a content address shared by runs is computed once."""
+
+from __future__ import annotations
+
+from collections.abc import Iterator
+from pathlib import Path
+
+import pandas as pd
+import pytest
+from hydra import compose, initialize_config_dir
+
+from repro.cache import ResultCache
+from repro.cli import CONF_DIR
+from repro.config.schema import register
+from repro.plan import Plan, make_plan
+from repro.runner import execute, execute_all
+
+_SHORT = {"veldpaus1996": ("experiment=fig3", "sim.duration=0.3"),
+          "tenbult1993": ("experiment=fig1", "sim.duration=0.3")}
+
+
+@pytest.fixture(autouse=True)
+def hydra_context() -> Iterator[None]:
+    register()
+    with initialize_config_dir(config_dir=str(CONF_DIR), version_base=None):
+        yield
+
+
+def _plan(key: str) -> Plan:
+    overrides = [f"paper={key}", *_SHORT[key]]
+    return make_plan(compose(config_name="config", overrides=overrides), overrides)
+
+
+def test_one_pool_for_several_papers_equals_each_alone(tmp_path: Path) -> None:
+    plans = [_plan(key) for key in _SHORT]
+    seen: list[str] = []
+    together = execute_all(plans, None, jobs=2, done=lambda rid, *_: seen.append(rid))
+    assert sorted(seen) == sorted(f"{p.key}/{r.id}" for p in plans for r in p.compute)
+    for plan, ran in zip(plans, together):
+        alone = execute(plan, None, jobs=1)
+        assert set(ran) == set(alone) == {r.id for r in plan.compute}
+        for rid, got in ran.items():
+            assert got.result.status == alone[rid].result.status
+            pd.testing.assert_frame_equal(got.result.data, alone[rid].result.data, check_exact=True)
+    cache = ResultCache(tmp_path / "cache")
+    first = execute_all(plans, cache, jobs=2)
+    again = execute_all(plans, cache, jobs=2)
+    for a, b in zip(first, again):
+        assert all(v.source.startswith("cached") for v in b.values())
+        for rid in a:
+            pd.testing.assert_frame_equal(a[rid].result.data, b[rid].result.data, check_exact=True)
+
+
+def test_a_shared_content_address_is_computed_once() -> None:
+    plan = _plan("veldpaus1996")
+    twice = [plan, plan]  # the same runs twice: every content address is shared by two runs
+    sources: list[str] = []
+    out = execute_all(twice, None, jobs=1, done=lambda rid, res, source, *_: sources.append(source))
+    assert out[0].keys() == out[1].keys()
+    assert len(sources) == 2 * len(plan.compute)
+    for rid in out[0]:
+        assert out[0][rid].result.wall_s == out[1][rid].result.wall_s  # one computation, two runs
