@@ -15,3 +15,4 @@ J2: 0.000158    # [kg m^2] motor 2 + belt wheel
 k: 0.46         # [N/m] spindle stiffness at the rims ("k = 0.46 [N/m]" in all simulations)
 w: [30.0, 9.0, 20.0]        # [N] Coulomb friction forces at the rims (printed "w1 = 30 [Nm]", ...)
 friction_smoothing: 0.05    # [m/s] tanh regularisation of sign(v) (NOTES.md: why)
+kinematics: rigid           # rigid transverse (NOTES.md sec. 1); 'sheared' = y = r phi2, first order

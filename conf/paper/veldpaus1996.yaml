@@ -39,6 +39,22 @@ paper:
         k_n_per_cm: [model.k=46]     # "0.46 N/cm" (a dropped "c" of the scan)
         k_n_per_mm: [model.k=460]    # "0.46 N/mm" (a dropped "m"): meets both criteria above
         k_torsional: [model.k=4600]  # 0.46 N m/rad on the belt-wheel angles, literally App. A's K
+    transverse_kinematics:
+      text: >-
+        App. A (lost in the scan) gave the Lagrangian; App. B: "p3* = (r/d)(phi1 - phi3)"; App. D's
+        surviving fragments "s*" and "a11 = r[{J1/r^2 + m_s + (1/2) m_t lambda} + ... m_e s* p2* ...]"
+      reading: >-
+        a rigid transverse pivoted on the left slide and sliding through the right one: tan(theta) = p3*,
+        the end-effector at s = d/2 + r phi2 along it (model.kinematics=rigid)
+      why: >-
+        NOTES.md sec. 1, before any claim was looked at: the mechanism's transverse is one rigid bar
+        whose ends move independently, so its rotation and the end-effector's exact position follow from
+        the geometry; App. D's s* is then sqrt(1 + p3*^2) (the end-effector's distance along the bar per
+        unit of y + d/2) and a11's lambda is cos^3(theta), 1 at rest. The first pass's sheared reading
+        (y = r phi2 whatever the rotation) agrees to first order in the kinematics and drops the term
+        m_e s y'' theta of the equations (issue 15)
+      alternatives:
+        sheared: [model.kinematics=sheared]   # y = r phi2 when the transverse turns (the first pass)
     friction_units:
       text: >-
         Table 1: "w1 = 30, w2 = 9, w3 = 20 [Nm]" (the Coulomb friction of the three coordinates)

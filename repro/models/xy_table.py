@@ -1,17 +1,27 @@
 """The flexible XY-table (Heeren's TT-manipulator) of Veldpaus (1996), eqs. (1)-(4), App. A-B.
 
-Two parallel slideways in X carry a transverse in Y. Motor 1 drives the right end of the transverse
-through a belt wheel and, through a torsionally flexible spindle, the belt wheel of the left end. Motor 2
-drives the end-effector along the transverse. The Lagrangian below is the reconstruction written out in
-``papers/veldpaus1996/NOTES.md`` (the scan lost Appendix A); every assumption is listed there.
+Two parallel slideways in X, a distance d apart, carry a transverse in Y. Motor 1 drives the right end of
+the transverse through a belt wheel and, through a torsionally flexible spindle, the belt wheel of the
+left end. Motor 2 drives the end-effector along the transverse. The Lagrangian below is the
+reconstruction written out in ``papers/veldpaus1996/NOTES.md`` secs. 1-2 (the scan lost Appendix A).
+
+Kinematics (``kinematics``)
+---------------------------
+``rigid`` (default): the transverse is a rigid bar pivoted on the left slide at (x_L, -d/2) and sliding
+through the right slide's pivot at (x_R, d/2), so tan(theta) = rho = (x_R - x_L)/d; the end-effector is
+at distance s = d/2 + r phi2 from the left pivot along the bar: x = x_L + s sin(theta),
+y = -d/2 + s cos(theta).
+``sheared``: the small-rotation reading of the first pass: y = r phi2 whatever the rotation, and the
+transverse's points move in X linearly in their position along it (exact to first order in rho).
 
 Coordinates
 -----------
 motor coordinates  q = [phi1, phi2, phi3] [rad]: belt wheel of motor 1 (right), belt wheel of motor 2,
                    belt wheel at the left end of the spindle;
-end-effector       p = [x, y, theta]: end-effector position x, y [m] (origin at the centre of the
-coordinates        desired circle, the middle of the transverse) and the rotation of the transverse
-                   theta = r (phi1 - phi3) / d [rad], proportional to the spindle torsion (eq. 3).
+end-effector       p = [x, y, rho]: end-effector position x, y [m] (origin at the centre of the desired
+coordinates        circle, the middle of the transverse at rest) and rho = r (phi1 - phi3) / d [-], the
+                   paper's p3* (App. B), proportional to the spindle torsion; rho = tan(theta) for the
+                   rigid transverse (theta its rotation), rho = theta for the sheared one.
 """
 
 from __future__ import annotations
@@ -23,6 +33,7 @@ import numpy as np
 from repro.models.base import MechanicalModel, require_positive
 
 _H = np.array([[1.0, 0.0], [0.0, 1.0], [0.0, 0.0]])
+KINEMATICS = ("rigid", "sheared")
 
 
 @dataclass(frozen=True)
@@ -44,6 +55,7 @@ class XYTable(MechanicalModel):
     k: float = 0.46  # [N/m] spindle stiffness seen at the belt-wheel rims: torque k r^2 (phi1 - phi3)
     w: tuple[float, float, float] = (30.0, 9.0, 20.0)  # [N] Coulomb friction forces at the rims
     friction_smoothing: float = 0.05  # [m/s] tanh smoothing velocity of sign(); 0 = exact sign
+    kinematics: str = "rigid"  # "rigid" (a rigid transverse) or "sheared" (y = r phi2, first order)
     n: int = field(default=3, init=False)
     m: int = field(default=2, init=False)
 
@@ -57,52 +69,98 @@ class XYTable(MechanicalModel):
         for i, wi in enumerate(self.w):
             require_positive(f"model.w[{i}]", float(wi), allow_zero=True)
         object.__setattr__(self, "w", tuple(float(wi) for wi in self.w))
+        if self.kinematics not in KINEMATICS:
+            raise ValueError(f"model.kinematics must be one of {list(KINEMATICS)}, got {self.kinematics!r}")
+
+    @property
+    def is_rigid(self) -> bool:
+        """True for the rigid transverse, False for the sheared one."""
+        return self.kinematics == "rigid"
 
     # --- geometry -------------------------------------------------------------------------------
-    def _lever(self, q: np.ndarray) -> tuple[float, float]:
-        """sigma = 1/2 + y/d (position along the transverse from the left slideway, as a fraction of d)
-        and theta = (x_R - x_L)/d (rotation of the transverse)."""
-        sigma = 0.5 + self.r * q[1] / self.d
-        theta = self.r * (q[0] - q[2]) / self.d
-        return sigma, theta
+    def _rho(self, q: np.ndarray) -> float:
+        """rho = (x_R - x_L)/d = r (phi1 - phi3)/d (= tan theta for the rigid transverse)."""
+        return self.r * (q[0] - q[2]) / self.d
 
-    def _ee_row(self, q: np.ndarray) -> np.ndarray:
-        """Row J_e with x_e' = J_e q'."""
-        sigma, theta = self._lever(q)
-        return self.r * np.array([sigma, theta, 1.0 - sigma])
+    def _sheared_row(self, q: np.ndarray) -> np.ndarray:
+        """Row J_e with x_e' = J_e q' of the sheared transverse: sigma = 1/2 + y/d, y = r phi2."""
+        sigma = 0.5 + self.r * q[1] / self.d
+        return self.r * np.array([sigma, self._rho(q), 1.0 - sigma])
+
+    def _rigid_parts(self, q: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray,
+                                                    np.ndarray, np.ndarray]:
+        """The rigid transverse's kinetic energy T = 1/2 q'^T D q' + 1/2 v^T N v, v = B q' = [x_L', s', theta'].
+
+        Returns (D, B, N, dB/dtheta, dN/dtheta, dN/ds) (NOTES sec. 1): theta = atan(rho), s = d/2 + r phi2,
+        the transverse's centre of mass at a = d/2 from the left pivot, its inertia m_t l^2/12 about it.
+        """
+        r, d = self.r, self.d
+        th = np.arctan(self._rho(q))
+        c, sn = np.cos(th), np.sin(th)
+        s = 0.5 * d + r * q[1]
+        a = 0.5 * d
+        D = np.diag([self.J1 + r**2 * self.m_s, self.J2, r**2 * self.m_s])
+        B = np.array([[0.0, 0.0, r], [0.0, r, 0.0], [c**2 * r / d, 0.0, -c**2 * r / d]])
+        dB = np.zeros((3, 3))
+        dB[2] = [-2.0 * c * sn * r / d, 0.0, 2.0 * c * sn * r / d]
+        N = (self.m_t * np.array([[1.0, 0.0, a * c], [0.0, 0.0, 0.0], [a * c, 0.0, a**2 + self.l**2 / 12.0]])
+             + self.m_e * np.array([[1.0, sn, s * c], [sn, 1.0, 0.0], [s * c, 0.0, s**2]]))
+        dN_th = (self.m_t * np.array([[0.0, 0.0, -a * sn], [0.0, 0.0, 0.0], [-a * sn, 0.0, 0.0]])
+                 + self.m_e * np.array([[0.0, c, -s * sn], [c, 0.0, 0.0], [-s * sn, 0.0, 0.0]]))
+        dN_s = self.m_e * np.array([[0.0, 0.0, c], [0.0, 0.0, 0.0], [c, 0.0, 2.0 * s]])
+        return D, B, N, dB, dN_th, dN_s
+
+    def _phi2_terms(self, y: float, rho: float) -> tuple[float, float, float]:
+        """r phi2 = g(y, rho) and its partials (g_y, g_rho): g = (y + d/2) sqrt(1 + rho^2) - d/2 for the
+        rigid transverse (s = (y + d/2) s*, s* = sqrt(1 + rho^2), App. D), g = y for the sheared one."""
+        if not self.is_rigid:
+            return y, 1.0, 0.0
+        S = np.sqrt(1.0 + rho**2)
+        return (y + 0.5 * self.d) * S - 0.5 * self.d, S, (y + 0.5 * self.d) * rho / S
 
     output_names = ("x", "y")  # names of the entries of output(q)
 
     def signals(self, q: np.ndarray, qd: np.ndarray) -> dict[str, float]:
-        """Named quantities worth logging: the transverse's rotation theta [rad] and its rate."""
+        """Named quantities worth logging: the transverse's rotation theta [rad] (atan rho for the rigid
+        transverse, rho for the sheared one), its rate, and the end-effector's velocity."""
         p = self.to_end_effector(q)
         pd = self.end_effector_velocity(q, qd)
-        return {"theta": float(p[2]), "theta_dot": float(pd[2]), "x_dot": float(pd[0]),
+        if self.is_rigid:
+            theta, theta_dot = np.arctan(p[2]), pd[2] / (1.0 + p[2] ** 2)
+        else:
+            theta, theta_dot = p[2], pd[2]
+        return {"theta": float(theta), "theta_dot": float(theta_dot), "x_dot": float(pd[0]),
                 "y_dot": float(pd[1])}
 
     def output(self, q: np.ndarray) -> np.ndarray:
-        """End-effector position [x, y] [m]: x = x_L + (x_R - x_L)(1/2 + y/d), y = r phi2."""
-        q = np.asarray(q, dtype=float)
-        sigma, _ = self._lever(q)
-        x_r, x_l = self.r * q[0], self.r * q[2]
-        return np.array([x_l + (x_r - x_l) * sigma, self.r * q[1]])
+        """End-effector position [x, y] [m] (NOTES sec. 1)."""
+        return self.to_end_effector(q)[:2]
 
     # --- the model contract ---------------------------------------------------------------------
     def mass_matrix(self, q: np.ndarray) -> np.ndarray:
-        """M(q) (App. A, structure [[m11,0,m13],[0,m22,m23],[m31,m32,m33]] up to the m12 entry)."""
+        """M(q) (App. A, rebuilt: NOTES sec. 1)."""
         q = np.asarray(q, dtype=float)
+        if self.is_rigid:
+            D, B, N, _, _, _ = self._rigid_parts(q)
+            return D + B.T @ N @ B
         r2 = self.r**2
         beta = self.l**2 / (12.0 * self.d**2)
         mt = self.m_t * r2 * np.array([[0.25 + beta, 0.0, 0.25 - beta], [0.0, 0.0, 0.0],
                                        [0.25 - beta, 0.0, 0.25 + beta]])
-        je = self._ee_row(q)
+        je = self._sheared_row(q)
         M = np.diag([self.J1 + r2 * self.m_s, self.J2 + r2 * self.m_e, r2 * self.m_s]) + mt
         return M + self.m_e * np.outer(je, je)
 
     def mass_matrix_derivatives(self, q: np.ndarray) -> np.ndarray:
-        """dM/dq_k, shape (3, 3, 3); only the end-effector term depends on q."""
+        """dM/dq_k, shape (3, 3, 3), in closed form."""
         q = np.asarray(q, dtype=float)
-        je = self._ee_row(q)
+        if self.is_rigid:
+            _, B, N, dB, dN_th, dN_s = self._rigid_parts(q)
+            dM_th = dB.T @ N @ B + B.T @ N @ dB + B.T @ dN_th @ B
+            dM_s = B.T @ dN_s @ B
+            dth = self.r / (self.d * (1.0 + self._rho(q) ** 2))  # d theta / d phi1 = -d theta / d phi3
+            return np.stack([dth * dM_th, self.r * dM_s, -dth * dM_th])
+        je = self._sheared_row(q)
         c = self.r**2 / self.d
         dje = np.array([[0.0, c, 0.0], [c, 0.0, -c], [0.0, -c, 0.0]])
         return self.m_e * (np.einsum("ki,j->kij", dje, je) + np.einsum("i,kj->kij", je, dje))
@@ -130,35 +188,51 @@ class XYTable(MechanicalModel):
         q = np.asarray(q, dtype=float)
         return 0.5 * self.k * self.r**2 * float((q[0] - q[2]) ** 2)
 
-    # --- end-effector coordinates p = [x, y, theta] (eq. 3, App. B) -------------------------------
+    # --- end-effector coordinates p = [x, y, rho] (eq. 3, App. B; NOTES sec. 2) --------------------
     rigid: tuple[int, ...] = field(default=(0, 1), init=False)  # indices of the rigid coordinates in p
     flexible: tuple[int, ...] = field(default=(2,), init=False)  # index of the flexible coordinate
     unactuated: tuple[int, ...] = field(default=(2,), init=False)  # rows of H that are zero
 
     def to_end_effector(self, q: np.ndarray) -> np.ndarray:
-        """p = psi^-1(q) = [x, y, theta]."""
+        """p = psi^-1(q) = [x, y, rho]: rho = r (phi1 - phi3)/d, y from r phi2 = g(y, rho),
+        x = x_L + rho (y + d/2)."""
         q = np.asarray(q, dtype=float)
-        x, y = self.output(q)
-        return np.array([x, y, self.r * (q[0] - q[2]) / self.d])
+        rho = self._rho(q)
+        if self.is_rigid:
+            y = (0.5 * self.d + self.r * q[1]) / np.sqrt(1.0 + rho**2) - 0.5 * self.d
+        else:
+            y = self.r * q[1]
+        return np.array([self.r * q[2] + rho * (y + 0.5 * self.d), y, rho])
 
     def from_end_effector(self, p: np.ndarray) -> np.ndarray:
-        """q = psi(p) (eq. 3): x_R = x - theta y + d theta/2, x_L = x - theta y - d theta/2."""
-        x, y, th = np.asarray(p, dtype=float)
-        return np.array([x - th * y + 0.5 * self.d * th, y, x - th * y - 0.5 * self.d * th]) / self.r
+        """q = psi(p) (eq. 3): x_R = x + rho (d/2 - y), r phi2 = g(y, rho), x_L = x - rho (y + d/2)."""
+        x, y, rho = np.asarray(p, dtype=float)
+        g, _, _ = self._phi2_terms(y, rho)
+        return np.array([x + rho * (0.5 * self.d - y), g, x - rho * (y + 0.5 * self.d)]) / self.r
 
     def psi_jacobian(self, p: np.ndarray) -> np.ndarray:
         """Psi = d psi / d p (eq. 3), so that q' = Psi p'."""
-        _, y, th = np.asarray(p, dtype=float)
-        return np.array([[1.0, -th, 0.5 * self.d - y], [0.0, 1.0, 0.0],
-                         [1.0, -th, -0.5 * self.d - y]]) / self.r
+        _, y, rho = np.asarray(p, dtype=float)
+        _, g_y, g_rho = self._phi2_terms(y, rho)
+        return np.array([[1.0, -rho, 0.5 * self.d - y], [0.0, g_y, g_rho],
+                         [1.0, -rho, -0.5 * self.d - y]]) / self.r
 
     def psi_jacobian_rate(self, p: np.ndarray, pd: np.ndarray) -> np.ndarray:
         """Psi' = d/dt Psi along p' (enters C* of eq. 4)."""
-        _, yd, thd = np.asarray(pd, dtype=float)
-        return np.array([[0.0, -thd, -yd], [0.0, 0.0, 0.0], [0.0, -thd, -yd]]) / self.r
+        _, y, rho = np.asarray(p, dtype=float)
+        _, yd, rhod = np.asarray(pd, dtype=float)
+        row = np.zeros(3)
+        if self.is_rigid:
+            S = np.sqrt(1.0 + rho**2)
+            row[1:] = [rho * rhod / S, yd * rho / S + (y + 0.5 * self.d) * rhod / S**3]
+        return np.array([[0.0, -rhod, -yd], row, [0.0, -rhod, -yd]]) / self.r
 
     def end_effector_velocity(self, q: np.ndarray, qd: np.ndarray) -> np.ndarray:
-        """p' = Psi^-1 q' in closed form: [J_e q', r phi2', r (phi1' - phi3')/d]."""
-        q = np.asarray(q, dtype=float)
+        """p' = Psi^-1 q' in closed form: rho' = r (phi1' - phi3')/d, y' = (r phi2' - g_rho rho')/g_y,
+        x' = x_L' + rho' (y + d/2) + rho y'."""
         qd = np.asarray(qd, dtype=float)
-        return np.array([self._ee_row(q) @ qd, self.r * qd[1], self.r * (qd[0] - qd[2]) / self.d])
+        _, y, rho = self.to_end_effector(q)
+        _, g_y, g_rho = self._phi2_terms(y, rho)
+        rhod = self.r * (qd[0] - qd[2]) / self.d
+        yd = (self.r * qd[1] - g_rho * rhod) / g_y
+        return np.array([self.r * qd[2] + rhod * (y + 0.5 * self.d) + rho * yd, yd, rhod])

@@ -31,17 +31,56 @@ def test_jacobian_and_forcing_are_periodic(reference: PerfectTrackingReference) 
         assert_allclose(R[0], [0.0, 1.0], rtol=0, atol=1e-9)  # first-order form of a 2nd-order ODE
 
 
-def test_no_spring_is_nearly_a_free_particle() -> None:
-    """With k = 0 both Floquet multipliers of the linearised reference equation equal 1 (atol 1e-3).
+def closed_form_jacobian(model: XYTable, traj: Circle, t: float) -> np.ndarray:
+    """R(t) of the friction-free linearised reference equation, derived by virtual work (NOTES sec. 5),
+    independently of the Lagrangian code: a displacement of phi3 alone moves x_L and turns the
+    transverse about the end-effector's fixed (x, y),
 
-    Without the spring nothing restores rho; the equation is that of a particle with a time-varying
-    inertia, (m(t) rho')' ~ 0, whose monodromy is close to a unit Jordan block.
+        mu(t) rho'' + 2 mu'(t) rho' + [mu''(t) + k d + kappa(t)] rho = forcing,
+        mu = m_s (y + d/2) + m_t y / 2 + m_t l^2 / (12 d),   kappa = -m_e y'' (y + d/2) / d (rigid), 0 (sheared),
+
+    i.e. (mu rho)'' + (k d + kappa) rho = forcing: kappa is the end-effector's inertial force along the
+    transverse, m_e y'', acting on the lever rho (y + d/2) / d of a rigid transverse.
+    """
+    (_, y), (_, yd), (_, ydd) = traj(t)
+    d = model.d
+    mu = model.m_s * (y + d / 2) + model.m_t * y / 2 + model.m_t * model.l**2 / (12 * d)
+    mud, mudd = (model.m_s + model.m_t / 2) * yd, (model.m_s + model.m_t / 2) * ydd
+    kappa = -model.m_e * ydd * (y + d / 2) / d if model.is_rigid else 0.0
+    return np.array([[0.0, 1.0], [-(mudd + model.k * d + kappa) / mu, -2.0 * mud / mu]])
+
+
+@pytest.mark.parametrize("kinematics", ["rigid", "sheared"])
+@pytest.mark.parametrize("k", [0.0, 0.46, 460.0])
+def test_jacobian_matches_virtual_work(kinematics: str, k: float) -> None:
+    """R(t) from the model's unactuated row equals the closed form derived by virtual work."""
+    traj = Circle()
+    model = XYTable(k=k, kinematics=kinematics)
+    ref = PerfectTrackingReference(model, traj)
+    for t in np.linspace(0.0, 2.0, 9):
+        R = closed_form_jacobian(model, traj, t)
+        assert_allclose(ref.jacobian(t), R, rtol=1e-6, atol=1e-6 * np.abs(R).max())
+
+
+def test_no_spring_free_particle_only_for_the_sheared_transverse() -> None:
+    """With k = 0 the sheared model's equation is (mu rho)'' = forcing: a free particle in mu rho, both
+    multipliers 1 (a unit Jordan block). The rigid transverse keeps the end-effector's lever term
+    kappa(t) = -m_e y'' (y + d/2)/d, so (mu rho)'' + kappa rho = forcing is a Hill equation; for the
+    paper's circle it lies in an instability tongue: a real reciprocal pair (1.23, 0.81), det Phi = 1.
     """
     traj = Circle()
-    ref = PerfectTrackingReference(XYTable(k=0.0), traj)
-    res = floquet(ref.jacobian, traj.period)
-    assert_allclose(res.multipliers, [1.0, 1.0], rtol=0, atol=1e-3)
-    assert_allclose(np.linalg.det(res.monodromy), 1.0, rtol=0, atol=1e-6)
+    sheared = floquet(PerfectTrackingReference(XYTable(k=0.0, kinematics="sheared"), traj).jacobian,
+                      traj.period)
+    assert_allclose(sheared.multipliers, [1.0, 1.0], rtol=0, atol=1e-3)
+    assert_allclose(np.linalg.det(sheared.monodromy), 1.0, rtol=0, atol=1e-6)
+    rigid = floquet(PerfectTrackingReference(XYTable(k=0.0), traj).jacobian, traj.period)
+    mu = np.sort(rigid.multipliers.real)[::-1]
+    assert_allclose(rigid.multipliers.imag, 0.0, rtol=0, atol=1e-9)
+    assert_allclose(mu, [1.233, 0.811], rtol=0, atol=2e-3)
+    assert_allclose(np.prod(mu), 1.0, rtol=0, atol=1e-6)
+    # the same monodromy from the closed-form equation
+    closed = floquet(lambda t: closed_form_jacobian(XYTable(k=0.0), traj, t), traj.period)
+    assert_allclose(np.sort(closed.multipliers.real)[::-1], mu, rtol=1e-5)
 
 
 @pytest.mark.parametrize("traj", [Circle(), Circle(radius=0.08, omega=2.0, center=(0.05, 0.03))],

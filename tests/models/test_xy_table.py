@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import dataclasses
+from typing import Callable
 
 import numpy as np
 import pytest
@@ -11,7 +12,7 @@ from numpy.testing import assert_allclose
 from scipy.integrate import solve_ivp
 from scipy.optimize import brentq
 
-from repro.models.xy_table import XYTable
+from repro.models.xy_table import KINEMATICS, XYTable
 
 N_SAMPLES = 50
 
@@ -44,10 +45,10 @@ def c_star(model: XYTable, p: np.ndarray, pd: np.ndarray) -> np.ndarray:
     return Psi.T @ M @ model.psi_jacobian_rate(p, pd) + Psi.T @ model.coriolis_matrix(q, qd) @ Psi
 
 
-@pytest.fixture(scope="module")
-def model() -> XYTable:
-    """The default table of Veldpaus (1996), Table 1."""
-    return XYTable()
+@pytest.fixture(scope="module", params=KINEMATICS)
+def model(request: pytest.FixtureRequest) -> XYTable:
+    """The table of Veldpaus (1996), Table 1, with each kinematics (rigid: the default; sheared)."""
+    return XYTable(kinematics=request.param)
 
 
 def test_mass_matrix_symmetric_positive_definite(model: XYTable) -> None:
@@ -101,12 +102,16 @@ def test_instantaneous_power_balance(model: XYTable) -> None:
         assert_allclose(dT, power, rtol=0, atol=1e-11 * scale)
 
 
-def test_integrated_energy_balance() -> None:
-    """Without friction, (T + V)(t1) - (T + V)(0) equals the work of the inputs, integral qd^T H u dt."""
-    model = XYTable(w=(0.0, 0.0, 0.0))
+@pytest.mark.parametrize("kinematics", KINEMATICS)
+@pytest.mark.parametrize("forced", [True, False], ids=["forced", "free"])
+def test_integrated_energy_balance(kinematics: str, forced: bool) -> None:
+    """Without friction, (T + V)(t1) - (T + V)(0) equals the work of the inputs, integral qd^T H u dt;
+    along a free motion (u = 0, spring on) T + V is conserved."""
+    model = XYTable(w=(0.0, 0.0, 0.0), k=46.0, kinematics=kinematics)
+    gain = 1.0 if forced else 0.0
 
     def u_of(t: float) -> np.ndarray:
-        return np.array([0.02 * np.sin(2.0 * t) + 0.01, 0.004 * np.cos(3.0 * t)])
+        return gain * np.array([0.02 * np.sin(2.0 * t) + 0.01, 0.004 * np.cos(3.0 * t)])
 
     def rhs(t: float, x: np.ndarray) -> np.ndarray:
         q, qd = x[:3], x[3:6]
@@ -114,10 +119,10 @@ def test_integrated_energy_balance() -> None:
         qdd = model.accelerations(q, qd, u)
         return np.concatenate([qd, qdd, [qd @ model.input_matrix(q) @ u]])
 
-    q0 = model.from_end_effector(np.array([0.05, -0.03, 0.01]))
-    qd0 = np.array([1.0, -2.0, 0.5])
+    q0 = model.from_end_effector(np.array([0.05, -0.03, 0.2]))
+    qd0 = np.array([1.0, -20.0, -15.0])
     x0 = np.concatenate([q0, qd0, [0.0]])
-    sol = solve_ivp(rhs, (0.0, 3.0), x0, method="DOP853", rtol=1e-10, atol=1e-12)
+    sol = solve_ivp(rhs, (0.0, 3.0), x0, method="DOP853", rtol=1e-11, atol=1e-12)
     assert sol.success
     x1 = sol.y[:, -1]
 
@@ -125,8 +130,97 @@ def test_integrated_energy_balance() -> None:
         return model.kinetic_energy(x[:3], x[3:6]) + model.potential_energy(x[:3])
 
     e0, e1, work = energy(x0), energy(x1), x1[6]
-    assert abs(work) > 1e-4  # the inputs do a sizeable amount of work
-    assert_allclose(e1 - e0, work, rtol=1e-7, atol=1e-10 * max(e0, e1))
+    rho = np.array([model.to_end_effector(x[:3])[2] for x in sol.y.T])
+    assert np.ptp(rho) > 0.1  # a large deformation: the rigid and sheared kinematics differ here
+    if forced:
+        assert abs(work) > 1e-4  # the inputs do a sizeable amount of work
+    else:
+        assert work == 0.0
+    assert_allclose(e1 - e0, work, rtol=1e-7, atol=1e-9 * max(e0, e1))
+
+
+def positions(model: XYTable, q: np.ndarray) -> dict[str, np.ndarray]:
+    """The rigid transverse's points from its geometry alone (NOTES sec. 1), written independently of
+    the model's code: slides on their slideways, the transverse pivoted on the left slide at
+    (x_L, -d/2) and passing through (x_R, d/2), its centre of mass d/2 from the pivot, the end-effector
+    s = d/2 + r phi2 from the pivot. Works for complex q (complex-step differentiation)."""
+    r, d = model.r, model.d
+    x_r, x_l = r * q[0], r * q[2]
+    th = np.arctan((x_r - x_l) / d)
+    s = d / 2 + r * q[1]
+    along = np.array([np.sin(th), np.cos(th)])
+    pivot = np.array([x_l, -d / 2 + 0 * x_l])
+    return {"right": np.array([x_r, d / 2 + 0 * x_r]), "left": pivot, "centre": pivot + d / 2 * along,
+            "effector": pivot + s * along, "theta": np.array([th])}
+
+
+def complex_step_jacobian(f: Callable[[np.ndarray], np.ndarray], q: np.ndarray) -> np.ndarray:
+    """d f / d q by the complex step, exact to rounding (no subtractive cancellation)."""
+    h = 1e-30
+    cols = []
+    for j in range(len(q)):
+        qc = q.astype(complex)
+        qc[j] += 1j * h
+        cols.append(np.imag(f(qc)) / h)
+    return np.column_stack(cols)
+
+
+def test_rigid_mass_matrix_from_point_jacobians() -> None:
+    """M(q) = J1 e1 e1^T + J2 e2 e2^T + sum_points m J^T J + (m_t l^2/12) J_theta^T J_theta, with the
+    Jacobians of the exact positions by the complex step, agrees with the model to 1e-12 (relative)."""
+    model = XYTable()
+    rng = np.random.default_rng(21)
+    masses = {"right": model.m_s, "left": model.m_s, "centre": model.m_t, "effector": model.m_e}
+    for _ in range(N_SAMPLES):
+        q = model.from_end_effector(random_p(rng))
+        M = np.diag([model.J1, model.J2, 0.0])
+        for name, mass in masses.items():
+            J = complex_step_jacobian(lambda qc, n=name: positions(model, qc)[n], q)
+            M = M + mass * J.T @ J
+        Jt = complex_step_jacobian(lambda qc: positions(model, qc)["theta"], q)
+        M = M + model.m_t * model.l**2 / 12.0 * Jt.T @ Jt
+        assert_allclose(model.mass_matrix(q), M, rtol=0, atol=1e-12 * np.abs(M).max())
+        # and the output is the effector's exact position
+        assert_allclose(model.output(q), positions(model, q)["effector"], rtol=0, atol=1e-15)
+
+
+def test_small_rotation_limit_is_the_sheared_model() -> None:
+    """At rho = 0 the rigid and sheared models have the same M, psi and Psi; their difference is first
+    order in rho for M (the m_e s y' theta' coupling) and second order for psi (phi2: (y + d/2) rho^2/2r)."""
+    rigid, sheared = XYTable(), XYTable(kinematics="sheared")
+    rng = np.random.default_rng(22)
+    for _ in range(10):
+        x, y = rng.uniform(-0.2, 0.2, size=2)
+        p0 = np.array([x, y, 0.0])
+        assert_allclose(rigid.from_end_effector(p0), sheared.from_end_effector(p0), rtol=1e-14, atol=0)
+        assert_allclose(rigid.psi_jacobian(p0), sheared.psi_jacobian(p0), rtol=0, atol=1e-15)
+        q0 = rigid.from_end_effector(p0)
+        assert_allclose(rigid.mass_matrix(q0), sheared.mass_matrix(q0), rtol=0, atol=1e-17)
+        dm, dpsi = [], []
+        for eps in (1e-4, 2e-4):
+            p = np.array([x, y, eps])
+            dpsi.append(rigid.from_end_effector(p) - sheared.from_end_effector(p))
+            q = sheared.from_end_effector(p)
+            dm.append(rigid.mass_matrix(q) - sheared.mass_matrix(q))
+        # first order in rho for M: doubling rho doubles the difference, up to O(rho^2)
+        assert_allclose(dm[1], 2.0 * dm[0], rtol=0, atol=1e-2 * np.abs(dm[0]).max())
+        assert np.abs(dm[0]).max() > 1e-2 * 1e-4 * np.abs(rigid.mass_matrix(q0)).max()  # not zero
+        # second order for psi: only phi2 moves, by (y + d/2) rho^2 / (2 r)
+        assert_allclose(dpsi[0][[0, 2]], 0.0, rtol=0, atol=1e-15)
+        assert_allclose(dpsi[0][1], (y + 0.5) * 1e-8 / (2 * rigid.r), rtol=1e-6)
+
+
+def test_appendix_d_s_star() -> None:
+    """App. D's fragment s*: with rho = (x_R - x_L)/d, the end-effector's distance from the left pivot
+    is s = (y + d/2) s*, s* = sqrt(1 + rho^2); so d(r phi2)/dy = Psi[1, 1] r = s*."""
+    model = XYTable()
+    rng = np.random.default_rng(23)
+    for _ in range(N_SAMPLES):
+        p = random_p(rng)
+        s_star = np.sqrt(1.0 + p[2] ** 2)
+        assert_allclose(model.r * model.psi_jacobian(p)[1, 1], s_star, rtol=1e-14)
+        q = model.from_end_effector(p)
+        assert_allclose(0.5 * model.d + model.r * q[1], (p[1] + 0.5 * model.d) * s_star, rtol=1e-14)
 
 
 def test_psi_jacobian_is_derivative_of_psi(model: XYTable) -> None:
@@ -218,7 +312,9 @@ def test_stiffness_acts_on_theta_only_and_third_row_unactuated(model: XYTable) -
 
 
 def test_appendix_d_a11(model: XYTable) -> None:
-    """(M Psi)[0, 0] = r [J1/r^2 + m_s + m_t/2 + m_e sigma], sigma = 1/2 + y/d (App. D's a11)."""
+    """(M Psi)[0, 0] = r [J1/r^2 + m_s + 1/2 m_t lambda + m_e sigma lambda^(2/3)], sigma = 1/2 + y/d
+    (App. D's a11 "r[{J1/r^2 + m_s + 1/2 m_t lambda} + ...]"): lambda = cos^3 theta = (1 + rho^2)^(-3/2)
+    for the rigid transverse, lambda = 1 for the sheared one."""
     rng = np.random.default_rng(12)
     mdl = model
     for _ in range(N_SAMPLES):
@@ -226,7 +322,8 @@ def test_appendix_d_a11(model: XYTable) -> None:
         q = mdl.from_end_effector(p)
         A = mdl.mass_matrix(q) @ mdl.psi_jacobian(p)
         sigma = 0.5 + p[1] / mdl.d
-        a11 = mdl.r * (mdl.J1 / mdl.r**2 + mdl.m_s + 0.5 * mdl.m_t + mdl.m_e * sigma)
+        lam = (1.0 + p[2] ** 2) ** -1.5 if mdl.is_rigid else 1.0
+        a11 = mdl.r * (mdl.J1 / mdl.r**2 + mdl.m_s + 0.5 * mdl.m_t * lam + mdl.m_e * sigma * lam ** (2 / 3))
         assert_allclose(A[0, 0], a11, rtol=1e-12)
 
 
