@@ -134,7 +134,14 @@ paper:
       overrides: [integrator=rk45, sim.initial=given, "sim.p0=[0,0,0]", "sim.pd0=[0,0,0]"]
     floquet:
       kind: reference_floquet
-      description: monodromy of the reference equation linearised along the desired circle (secs. 6-7)
+      description: >-
+        monodromy of the reference equation linearised along the desired circle without friction, as
+        eq. (12) is printed (secs. 6-7)
+    floquet_simulated:
+      kind: simulated_floquet
+      description: >-
+        monodromy of the reference equation that is simulated: eq. (21) with the smoothed friction,
+        linearised about rho = 0 along the desired circle (secs. 6-7, NOTES.md sec. 5)
     fig7:
       description: off-line periodic reference (two-point BVP, sec. 8.2), Runge-Kutta, no initial error
       overrides: [integrator=rk45, controller.reference=periodic, sim.initial=desired, sim.duration=20.0]
@@ -162,6 +169,7 @@ paper:
         - {y: [u1, u2], ylabel: "Input [N m]", paper_ylim: [-0.5, 0.5]}
         - {kind: xy, x: x, y: y, ref: [x_d, y_d], xlabel: "X-coordinate [m]", ylabel: "Y-coordinate [m]",
            paper_xlim: [-0.2, 0.2], paper_ylim: [-0.15, 0.1]}
+        - {y: [theta], ylabel: "Deformation theta [rad]"}
     fig4:
       experiments: [fig4]
       title: "Fig. 4: Euler integration, initial tracking error (start at the origin at rest)"
@@ -171,6 +179,7 @@ paper:
         - {y: [u1, u2], ylabel: "Input [N m]", paper_ylim: [-2.0, 2.0]}
         - {kind: xy, x: x, y: y, ref: [x_d, y_d], xlabel: "X-coordinate [m]", ylabel: "Y-coordinate [m]",
            paper_xlim: [-0.2, 0.2]}
+        - {y: [theta], ylabel: "Deformation theta [rad]"}
     fig5:
       experiments: [fig5]
       title: "Fig. 5: adaptive Runge-Kutta, no initial tracking error"
@@ -180,6 +189,7 @@ paper:
         - {y: [u1, u2], ylabel: "Input [N m]", paper_ylim: [-40.0, 40.0]}
         - {kind: xy, x: x, y: y, ref: [x_d, y_d], xlabel: "X-coordinate [m]", ylabel: "Y-coordinate [m]",
            paper_xlim: [-0.2, 0.2], paper_ylim: [-0.15, 0.1]}
+        - {y: [theta], ylabel: "Deformation theta [rad]"}
     fig6:
       experiments: [fig6]
       title: "Fig. 6: adaptive Runge-Kutta, initial tracking error (start at the origin at rest)"
@@ -188,10 +198,15 @@ paper:
         - {y: [e_x, e_y], ylabel: "Tracking error [m]", paper_ylim: [-0.5, 0.5]}
         - {y: [u1, u2], ylabel: "Input [N m]", paper_ylim: [-50.0, 50.0]}
         - {kind: xy, x: x, y: y, ref: [x_d, y_d], xlabel: "X-coordinate [m]", ylabel: "Y-coordinate [m]"}
+        - {y: [theta], ylabel: "Deformation theta [rad]"}
     floquet:
       experiments: [floquet]
       kind: floquet
-      title: "Floquet multipliers of the linearised reference equation (eq. 14), T = 2 s"
+      title: "Floquet multipliers of the linearised reference equation (eq. 14) without friction, T = 2 s"
+    floquet_simulated:
+      experiments: [floquet_simulated]
+      kind: floquet
+      title: "Floquet multipliers of the simulated reference equation (eq. 21, smoothed friction), T = 2 s"
     fig7:
       experiments: [fig7]
       title: "Fig. 7: off-line periodic reference (two-point BVP), Runge-Kutta, no initial error"
@@ -201,6 +216,7 @@ paper:
         - {kind: xy, x: x, y: y, ref: [x_d, y_d], xlabel: "X-coordinate [m]", ylabel: "Y-coordinate [m]",
            paper_xlim: [-0.2, 0.1], paper_ylim: [-0.2, 0.2]}
         - {y: [residual], ylabel: "Residual of eq. (24) [N m]"}
+        - {y: [theta], ylabel: "Deformation theta [rad]"}
     fig8:
       experiments: [fig8]
       title: "Fig. 8: off-line periodic reference, Euler, start at the origin at rest"
@@ -210,3 +226,4 @@ paper:
         - {y: [u1, u2], ylabel: "Input [N m]", paper_ylim: [-0.2, 0.2]}
         - {kind: xy, x: x, y: y, ref: [x_d, y_d], xlabel: "X-coordinate [m]", ylabel: "Y-coordinate [m]",
            paper_xlim: [-2.0, 4.0], paper_ylim: [-0.3, 0.2]}
+        - {y: [theta], ylabel: "Deformation theta [rad]"}

@@ -344,14 +344,14 @@
   tolerance: {abs: 1.0e-6}
   source: sec. 7
   note: >-
-    check: our linearisation drops friction (as the paper's eq. 12 does), so it derives from a Lagrangian
-    without dissipation, det Phi(T) = 1 by construction, and |mu| = 1 whenever the pair is complex; it
-    fails only inside a parametric-resonance tongue. The equation that is simulated keeps the smoothed
-    friction; its one-period map is not computed here (NOTES.md)
-- id: floquet_multipliers_equal_one
+    check: the linearisation without friction (as the paper's eq. 12 is printed) derives from a
+    Lagrangian without dissipation, so det Phi(T) = 1 by construction and |mu| = 1 whenever the pair is
+    complex; it fails only inside a parametric-resonance tongue. The equation that is simulated keeps the
+    smoothed friction: floquet_simulated_edge_of_stability
+- id: floquet_frictionless_equal_one
   figure: floquet
   experiments: [floquet]
-  kind: reproduction
+  kind: check
   statement: "after one period (T = 2 s) the eigenvalues of Phi(T) are both equal to one"
   metric: floquet_max_distance_from_one
   args: {experiment: floquet}
@@ -360,15 +360,57 @@
   tolerance: {abs: 0.05}
   source: sec. 7
   note: >-
-    read literally (mu = 1; the modulus reading is floquet_edge_of_stability, a check). mu = exp(+-0.92i)
-    at k = 0.46 N/m and further round the circle under every other stiffness reading; both equal 1 only
-    as k -> 0 (NOTES.md, sec. 5 and 9)
+    check, the literal reading (mu = 1) on the frictionless linearisation of eq. (12), shown beside the
+    simulated equation's claim (floquet_multipliers_equal_one); our own frictionless input, not the
+    equation the figures integrate
+- id: floquet_simulated_edge_of_stability
+  figure: floquet_simulated
+  experiments: [floquet_simulated]
+  kind: reproduction
+  statement: >-
+    "the eigenvalues of Phi(T) are both equal to one. This implies that the reference equation (9) is on
+    the edge of stability" (App. C classifies by the modulus: |lambda| = 1 stable, < 1 asymptotically)
+  metric: floquet_max_modulus_deviation
+  args: {experiment: floquet_simulated}
+  paper: 0.0
+  unit: "-"
+  tolerance: {abs: 0.05}
+  source: sec. 7, App. C
+  note: >-
+    the modulus reading, on the equation that is simulated (eq. 21 with the tanh-smoothed friction,
+    linearised about rho = 0): the left slide's friction w3 tanh(x_L'/v_s) damps rho with
+    c_f = (w3/v_s) sech^2(x'/v_s) near every reversal of x', so det Phi(T) = 1.3e-8 (Liouville) and the map
+    contracts: the multipliers are inside the unit circle. Tolerance 0.05 as for the literal reading
   controls:
-    - id: spindle_free
-      overrides: [model.k=0]
+    - id: frictionless
+      overrides: ["model.w=[0,0,0]"]
       why: >-
-        positive control: a spindle without stiffness, the limit where a free coordinate gives the
-        double multiplier 1; the metric passes there (1e-5), so the failure is the stiffness
+        positive control: the equation without friction (the paper's eq. 12) is conservative and on the
+        edge (|mu| = 1), so the metric can pass; a failure here is the friction's
+    - id: torsional_stiffness
+      overrides: [model.k=4600]
+      why: "k = 0.46 N m/rad read as a torsion spring (4600 N/m at the rims): a stiffer spindle"
+- id: floquet_multipliers_equal_one
+  figure: floquet_simulated
+  experiments: [floquet_simulated]
+  kind: reproduction
+  statement: "after one period (T = 2 s) the eigenvalues of Phi(T) are both equal to one"
+  metric: floquet_max_distance_from_one
+  args: {experiment: floquet_simulated}
+  paper: 0.0
+  unit: "-"
+  tolerance: {abs: 0.05}
+  source: sec. 7
+  note: >-
+    read literally (mu = 1; the modulus reading is floquet_simulated_edge_of_stability), on the equation
+    that is simulated (with the smoothed friction). Was, in the first pass, on the frictionless
+    linearisation (now the check floquet_frictionless_equal_one)
+  controls:
+    - id: frictionless_spindle_free
+      overrides: ["model.w=[0,0,0]", model.k=0, model.kinematics=sheared]
+      why: >-
+        positive control: the sheared transverse with neither friction nor spring, where the equation is
+        a free particle in mu rho and both multipliers are 1 (NOTES.md sec. 5): the metric can pass
     - id: torsional_stiffness
       overrides: [model.k=4600]
       why: "k = 0.46 N m/rad read as a torsion spring (4600 N/m at the rims)"

@@ -32,11 +32,21 @@ class PerfectTrackingReference:
         Callable ``t -> (pos, vel, acc)`` of the rigid coordinates.
     fd_step
         Step of the central differences for R(t) (the state is O(1e-3)).
+    friction
+        False: R(t) of the friction-free model (the paper's eq. 12, which has no friction term);
+        True: R(t) of the model itself, the equation that is simulated, with its smoothed friction
+        (needs a model whose friction is smooth: ``friction_smoothing > 0``).
     """
 
     model: Any
     trajectory: Callable[[float], tuple[np.ndarray, np.ndarray, np.ndarray]]
     fd_step: float = 1e-7
+    friction: bool = False
+
+    def __post_init__(self) -> None:
+        if self.friction and not float(self.model.friction_smoothing) > 0.0:
+            raise ValueError("the reference equation with friction is linearised only for a smoothed "
+                             "friction (model.friction_smoothing > 0): sign() has no derivative at 0")
 
     def _p(self, t: float, g: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
         pos, vel, acc = self.trajectory(t)
@@ -69,13 +79,15 @@ class PerfectTrackingReference:
         return self.rhs(t, np.zeros(2))
 
     def jacobian(self, t: float) -> np.ndarray:
-        """R(t) = dF/dg at g = 0 (eq. 14), by central differences on the friction-free model.
+        """R(t) = dF/dg at g = 0 (eq. 14), by central differences.
 
-        Coulomb friction is piecewise constant in the velocities, so its derivative is zero away from
-        velocity reversals (and the paper's eq. 12 carries no friction term); differencing across a
-        reversal would instead give a spurious spike, hence the friction-free model here.
+        ``friction=False``: on the friction-free model. Exact Coulomb friction is piecewise constant in
+        the velocities, so its derivative is zero away from velocity reversals (and the paper's eq. 12
+        carries no friction term); differencing across a reversal would give a spurious spike.
+        ``friction=True``: on the model itself; its tanh-smoothed friction has the derivative
+        w3 / v_s sech^2(x_L'/v_s) in the left slide's velocity, a damping of the flexible coordinate.
         """
-        smooth = dataclasses.replace(self.model, w=(0.0, 0.0, 0.0))
+        smooth = self.model if self.friction else dataclasses.replace(self.model, w=(0.0, 0.0, 0.0))
         h = self.fd_step
         R = np.empty((2, 2))
         for j in range(2):

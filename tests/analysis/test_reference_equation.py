@@ -31,8 +31,8 @@ def test_jacobian_and_forcing_are_periodic(reference: PerfectTrackingReference) 
         assert_allclose(R[0], [0.0, 1.0], rtol=0, atol=1e-9)  # first-order form of a 2nd-order ODE
 
 
-def closed_form_jacobian(model: XYTable, traj: Circle, t: float) -> np.ndarray:
-    """R(t) of the friction-free linearised reference equation, derived by virtual work (NOTES sec. 5),
+def closed_form_jacobian(model: XYTable, traj: Circle, t: float, friction: bool = False) -> np.ndarray:
+    """R(t) of the linearised reference equation, derived by virtual work (NOTES sec. 5),
     independently of the Lagrangian code: a displacement of phi3 alone moves x_L and turns the
     transverse about the end-effector's fixed (x, y),
 
@@ -40,26 +40,50 @@ def closed_form_jacobian(model: XYTable, traj: Circle, t: float) -> np.ndarray:
         mu = m_s (y + d/2) + m_t y / 2 + m_t l^2 / (12 d),   kappa = -m_e y'' (y + d/2) / d (rigid), 0 (sheared),
 
     i.e. (mu rho)'' + (k d + kappa) rho = forcing: kappa is the end-effector's inertial force along the
-    transverse, m_e y'', acting on the lever rho (y + d/2) / d of a rigid transverse.
+    transverse, m_e y'', acting on the lever rho (y + d/2) / d of a rigid transverse. With the smoothed
+    friction w3 tanh(x_L'/v_s) of the left slide, x_L' = x' - (y + d/2) rho' - y' rho adds
+    c_f [(y + d/2) rho' + y' rho], c_f = (w3 / v_s) sech^2(x'/v_s): a damping of rho.
     """
-    (_, y), (_, yd), (_, ydd) = traj(t)
+    (_, y), (x_dot, yd), (_, ydd) = traj(t)
     d = model.d
     mu = model.m_s * (y + d / 2) + model.m_t * y / 2 + model.m_t * model.l**2 / (12 * d)
     mud, mudd = (model.m_s + model.m_t / 2) * yd, (model.m_s + model.m_t / 2) * ydd
     kappa = -model.m_e * ydd * (y + d / 2) / d if model.is_rigid else 0.0
-    return np.array([[0.0, 1.0], [-(mudd + model.k * d + kappa) / mu, -2.0 * mud / mu]])
+    v_s = model.friction_smoothing
+    c_f = model.w[2] / v_s / np.cosh(x_dot / v_s) ** 2 if friction else 0.0
+    return np.array([[0.0, 1.0], [-(mudd + model.k * d + kappa + c_f * yd) / mu,
+                                  -(2.0 * mud + c_f * (y + d / 2)) / mu]])
 
 
+@pytest.mark.parametrize("friction", [False, True], ids=["frictionless", "friction"])
 @pytest.mark.parametrize("kinematics", ["rigid", "sheared"])
 @pytest.mark.parametrize("k", [0.0, 0.46, 460.0])
-def test_jacobian_matches_virtual_work(kinematics: str, k: float) -> None:
+def test_jacobian_matches_virtual_work(kinematics: str, k: float, friction: bool) -> None:
     """R(t) from the model's unactuated row equals the closed form derived by virtual work."""
     traj = Circle()
     model = XYTable(k=k, kinematics=kinematics)
-    ref = PerfectTrackingReference(model, traj)
-    for t in np.linspace(0.0, 2.0, 9):
-        R = closed_form_jacobian(model, traj, t)
+    ref = PerfectTrackingReference(model, traj, friction=friction)
+    for t in np.concatenate([np.linspace(0.0, 2.0, 9), [0.003, 0.999]]):  # near x' = 0 too
+        R = closed_form_jacobian(model, traj, t, friction)
         assert_allclose(ref.jacobian(t), R, rtol=1e-6, atol=1e-6 * np.abs(R).max())
+
+
+def test_simulated_equation_is_dissipative() -> None:
+    """With the smoothed friction the one-period map contracts area: det Phi(T) = exp(int_0^T tr R dt)
+    (Liouville) with tr R = -(2 mu' + c_f (y + d/2)) / mu from the closed form; mu' integrates to zero
+    over a period, so det Phi(T) < 1 comes from the friction alone, and both |mu_i| < 1."""
+    traj = Circle()
+    model = XYTable()
+    res = floquet(PerfectTrackingReference(model, traj, friction=True).jacobian, traj.period)
+    t = np.linspace(0.0, traj.period, 20001)
+    tr = np.array([np.trace(closed_form_jacobian(model, traj, ti, True)) for ti in t])
+    liouville = np.exp(np.sum(0.5 * (tr[1:] + tr[:-1]) * np.diff(t)))
+    assert_allclose(np.linalg.det(res.monodromy), liouville, rtol=1e-4)
+    assert liouville < 1e-6
+    assert np.all(np.abs(res.multipliers) < 1.0)
+    assert res.classify() == "asymptotically stable"
+    with pytest.raises(ValueError, match="friction_smoothing"):
+        PerfectTrackingReference(XYTable(friction_smoothing=0.0), traj, friction=True)
 
 
 def test_no_spring_free_particle_only_for_the_sheared_transverse() -> None:

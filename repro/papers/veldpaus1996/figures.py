@@ -34,8 +34,11 @@ def floquet_figure(spec: Mapping[str, Any], results: Mapping[str, Result], path:
     ax1.set_ylabel("Im")
     ax1.grid(True, alpha=0.3)
     ax1.legend(fontsize=7, loc="lower left")
-    for i in (1, 2):
-        ax2.plot(d["t"], np.hypot(d[f"mu{i}_re"], d[f"mu{i}_im"]), label=f"|eigenvalue {i}|")
+    moduli = [np.hypot(d[f"mu{i}_re"], d[f"mu{i}_im"]) for i in (1, 2)]
+    for i, mod in zip((1, 2), moduli):
+        ax2.plot(d["t"], mod, label=f"|eigenvalue {i}|")
+    if min(float(np.min(mod)) for mod in moduli) < 1e-2:  # a dissipative map: decades, not a line at 0
+        ax2.set_yscale("log")
     ax2.set_xlabel("Time [s]")
     ax2.set_ylabel("Modulus [-]")
     ax2.grid(True, alpha=0.3)

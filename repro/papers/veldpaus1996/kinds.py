@@ -28,18 +28,35 @@ def declare_reference_floquet(cfg: DictConfig) -> Declared:
     return Declared(_COLUMNS, _SCALARS)
 
 
+def declare_simulated_floquet(cfg: DictConfig) -> Declared:
+    """As declare_reference_floquet; refuses a model whose friction is not smoothed."""
+    model = build(required(cfg, "model"))
+    PerfectTrackingReference(model, build(required(cfg, "trajectory")), friction=True)
+    return Declared(_COLUMNS, _SCALARS)
+
+
 @experiment_kind("reference_floquet", declare=declare_reference_floquet)
 def reference_floquet(cfg: DictConfig, name: str, progress: ProgressFn | None = None) -> Result:
-    """Monodromy of the reference equation linearised along the desired motion (eqs. 12-14).
+    """Monodromy of the reference equation linearised along the desired motion without friction, as
+    the paper's eq. (12) has it (eqs. 12-14)."""
+    return _floquet(cfg, name, friction=False)
 
-    Data: the eigenvalues of the fundamental matrix Phi(t, 0) over one period (their paths end at the
-    Floquet multipliers); scalars: the multipliers, their moduli, and the monodromy matrix.
-    """
+
+@experiment_kind("simulated_floquet", declare=declare_simulated_floquet)
+def simulated_floquet(cfg: DictConfig, name: str, progress: ProgressFn | None = None) -> Result:
+    """Monodromy of the reference equation that is simulated: eq. (21) with the model's smoothed
+    friction, linearised about rho = 0 along the desired motion (eq. 14's procedure)."""
+    return _floquet(cfg, name, friction=True)
+
+
+def _floquet(cfg: DictConfig, name: str, friction: bool) -> Result:
+    """Data: the eigenvalues of the fundamental matrix Phi(t, 0) over one period (their paths end at the
+    Floquet multipliers); scalars: the multipliers, their moduli, det Phi(T) and the monodromy matrix."""
     start = time.perf_counter()
     model = build(required(cfg, "model"))
     trajectory = build(required(cfg, "trajectory"))
     period = float(trajectory.period)
-    ref = PerfectTrackingReference(model, trajectory)
+    ref = PerfectTrackingReference(model, trajectory, friction=friction)
     result = floquet(ref.jacobian, period)
     t = np.linspace(0.0, period, 201)
     phis = fundamental_matrix(ref.jacobian, t)
