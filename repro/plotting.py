@@ -50,6 +50,8 @@ def save_figure(fig: Any, spec: Mapping[str, Any], path: Path) -> None:
 
 #: the printed range is the axis only when our data span at least this fraction of it
 FILL = 0.25
+#: the margin, as a fraction of our data's span, kept between data and an axis at the printed range
+MARGIN = 0.03
 
 
 def _finite(values: np.ndarray) -> np.ndarray:
@@ -69,7 +71,10 @@ def _apply_limits(ax: Any, axis: str, limits: Any, values: np.ndarray, notes: li
     pad = 0.05 * (hi - lo)
     inside = d_lo >= lo - pad and d_hi <= hi + pad
     if inside and (d_hi - d_lo) >= FILL * (hi - lo):
-        (ax.set_xlim if axis == "x" else ax.set_ylim)(min(lo, d_lo), max(hi, d_hi))
+        # data reaching a printed bound keep a margin of MARGIN of their span: a curve is never drawn on
+        # the frame (fig7's circle at the printed x = 0.1 m); data inside the range leave it as printed
+        margin = MARGIN * (d_hi - d_lo)
+        (ax.set_xlim if axis == "x" else ax.set_ylim)(min(lo, d_lo - margin), max(hi, d_hi + margin))
         return
     line = ax.axvline if axis == "x" else ax.axhline
     span = max(d_hi - d_lo, 1e-300)

@@ -1,0 +1,43 @@
+"""Tests for repro.plotting's axis policy: printed ranges never flatten or clip our data."""
+
+from __future__ import annotations
+
+import matplotlib.pyplot as plt
+import numpy as np
+from numpy.testing import assert_allclose
+
+from repro.plotting import FILL, MARGIN, _apply_limits
+
+
+def limits(values: np.ndarray, printed: tuple[float, float]) -> tuple[tuple[float, float], list[str]]:
+    """The x limits _apply_limits sets for ``values`` against the printed range, and its notes."""
+    fig, ax = plt.subplots()
+    ax.plot(values, values)
+    notes: list[str] = []
+    _apply_limits(ax, "x", printed, values, notes, "panel 1")
+    lim = ax.get_xlim()
+    plt.close(fig)
+    return (float(lim[0]), float(lim[1])), notes
+
+
+def test_data_inside_keep_the_printed_range() -> None:
+    """Data that fill the printed range and stay inside it get exactly the printed axis."""
+    lim, notes = limits(np.linspace(-0.1, 0.05, 50), (-0.2, 0.1))
+    assert_allclose(lim, (-0.2, 0.1), rtol=0, atol=1e-15)
+    assert notes == []
+
+
+def test_data_on_a_printed_bound_keep_a_margin() -> None:
+    """fig7's circle reaches the printed x = 0.1 m: the axis extends by MARGIN of the data's span."""
+    lim, notes = limits(np.linspace(-0.1, 0.1, 50), (-0.2, 0.1))
+    assert_allclose(lim, (-0.2, 0.1 + MARGIN * 0.2), rtol=1e-12)
+    assert notes == []
+
+
+def test_flat_data_get_their_own_scale_and_a_note() -> None:
+    """Data spanning less than FILL of the printed range are drawn on their own scale, with a note."""
+    values = np.linspace(-1.0, 1.0, 50)
+    assert 2.0 < FILL * 80.0
+    lim, notes = limits(values, (-40.0, 40.0))
+    assert lim[1] - lim[0] < 3.0
+    assert len(notes) == 1 and "[-40, 40]" in notes[0]
