@@ -149,6 +149,12 @@ paper:
       description: off-line periodic reference, Euler, starting at the origin at rest (sec. 8.5)
       overrides: [integrator=euler, controller.reference=periodic, sim.initial=given, "sim.p0=[0,0,0]",
                   "sim.pd0=[0,0,0]", sim.duration=40.0]
+    fig7_projected:
+      description: >-
+        fig7 with the alternative law of sec. 8.7, eq. (25): the control law (8) with the off-line
+        periodic reference, the flexible acceleration from the unactuated row (error equation 26)
+      overrides: [integrator=rk45, controller.reference=periodic, controller.periodic_law=projected,
+                  sim.initial=desired, sim.duration=20.0]
     fig4_kp_x10:
       description: >-
         fig4 with the proportional gains raised tenfold (secs. 5.3, 5.6: "instability occurring when the
@@ -226,4 +232,12 @@ paper:
         - {y: [u1, u2], ylabel: "Input [N m]", paper_ylim: [-0.2, 0.2]}
         - {kind: xy, x: x, y: y, ref: [x_d, y_d], xlabel: "X-coordinate [m]", ylabel: "Y-coordinate [m]",
            paper_xlim: [-2.0, 4.0], paper_ylim: [-0.3, 0.2]}
+        - {y: [theta], ylabel: "Deformation theta [rad]"}
+    fig7_projected:
+      experiments: [fig7_projected]
+      title: "Sec. 8.7, eq. (25): off-line periodic reference with the control law (8), Runge-Kutta"
+      panels:
+        - {y: [e_x, e_y], scale: 1000.0, ylabel: "Tracking error [mm]"}
+        - {y: [u1, u2], ylabel: "Input [N m]"}
+        - {y: [residual], ylabel: "A33 (rho_d'' - rho'' of eq. 9) [N m], eq. (26)"}
         - {y: [theta], ylabel: "Deformation theta [rad]"}

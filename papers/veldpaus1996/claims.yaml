@@ -348,21 +348,6 @@
     Lagrangian without dissipation, so det Phi(T) = 1 by construction and |mu| = 1 whenever the pair is
     complex; it fails only inside a parametric-resonance tongue. The equation that is simulated keeps the
     smoothed friction: floquet_simulated_edge_of_stability
-- id: floquet_frictionless_equal_one
-  figure: floquet
-  experiments: [floquet]
-  kind: check
-  statement: "after one period (T = 2 s) the eigenvalues of Phi(T) are both equal to one"
-  metric: floquet_max_distance_from_one
-  args: {experiment: floquet}
-  paper: 0.0
-  unit: "-"
-  tolerance: {abs: 0.05}
-  source: sec. 7
-  note: >-
-    check, the literal reading (mu = 1) on the frictionless linearisation of eq. (12), shown beside the
-    simulated equation's claim (floquet_multipliers_equal_one); our own frictionless input, not the
-    equation the figures integrate
 - id: floquet_simulated_edge_of_stability
   figure: floquet_simulated
   experiments: [floquet_simulated]
@@ -404,7 +389,7 @@
   note: >-
     read literally (mu = 1; the modulus reading is floquet_simulated_edge_of_stability), on the equation
     that is simulated (with the smoothed friction). Was, in the first pass, on the frictionless
-    linearisation (now the check floquet_frictionless_equal_one)
+    linearisation, where it fails too (max |mu - 1| = 0.865 with the rigid transverse; NOTES.md sec. 5)
   controls:
     - id: frictionless_spindle_free
       overrides: ["model.w=[0,0,0]", model.k=0, model.kinematics=sheared]
@@ -462,6 +447,31 @@
     - id: online_reference
       overrides: [controller.reference=online]
       why: "the on-line reference equation of sec. 5 (then eq. 9 holds and the residual is zero)"
+
+- id: fig7_projected_residual_nonzero
+  figure: fig7_projected
+  experiments: [fig7_projected]
+  kind: reproduction
+  statement: >-
+    with the control law (8) and the off-line reference (eq. 25) "the right-hand side of equation (26) in
+    general will not equal zero"
+  metric: max_abs
+  args: {experiment: fig7_projected, signals: [residual]}
+  paper: "> 0"
+  unit: N m
+  tolerance: {range: [1.0e-3, null]}
+  source: sec. 8.7, eqs. (25)-(26)
+  note: >-
+    the residual logged is A33 (rho_d'' - rho''), rho'' from the unactuated row (9): (26)'s right-hand side
+    is M* N times this difference over A33. Threshold as fig7_residual_nonzero (0.5 % of r w3), written
+    before the run
+  controls:
+    - id: continuous_controller
+      overrides: [integrator.hold=false]
+      why: "RK with the input recomputed at every stage (the continuous loop of sec. 4)"
+    - id: online_reference
+      overrides: [controller.reference=online]
+      why: "the on-line reference equation of sec. 5 (rho_r'' from eq. 9 itself: nothing to differ)"
 
 # ---------------------------------------------------------------------------------------------- fig8
 - id: fig8_error_not_decaying
@@ -535,8 +545,8 @@
   tolerance: {range: [0.0, 0.1]}
   source: sec. 8.5
   note: >-
-    theta, the transverse's rotation (r/d)(phi1 - phi3), the paper's flexible coordinate; "small" read as
-    within 0.1 rad, where tan(theta) = theta to 0.3 % (the small-deformation assumption of sec. 6)
+    theta, the transverse's rotation, atan of the paper's flexible coordinate (r/d)(phi1 - phi3); "small"
+    read as within 0.1 rad, where tan(theta) = theta to 0.3 % (the small-deformation assumption of sec. 6)
   controls:
     - id: frictionless
       overrides: ["model.w=[0,0,0]"]

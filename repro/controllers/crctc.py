@@ -105,6 +105,12 @@ class DirectCRCTC(ContinuousLaw):
     periodic_solver
         For ``reference="periodic"``: ``"nonlinear"`` (the periodic solution of eq. 21, by shooting
         from the linear one) or ``"linear"`` (of the linearised eq. 14, by eqs. 15-17 alone).
+    periodic_law
+        For ``reference="periodic"``: ``"least_squares"`` (eq. 23: rho_d'' from the off-line table, u the
+        least-squares solution of the three equations) or ``"projected"`` (sec. 8.7, eq. 25: the control
+        law (8) with the off-line rho_d, rho_d' in the errors and the flexible reference acceleration
+        from the unactuated row, so the three equations hold; the error equation then has the
+        right-hand side (26), proportional to that acceleration minus rho_d'').
     """
 
     model: Any
@@ -114,6 +120,7 @@ class DirectCRCTC(ContinuousLaw):
     K_P: Any = (100.0, 100.0, 1.0)
     reference: str = "online"
     periodic_solver: str = "nonlinear"
+    periodic_law: str = "least_squares"
     _lam: np.ndarray = field(init=False, repr=False)
     _kd: np.ndarray = field(init=False, repr=False)
     _kp: np.ndarray = field(init=False, repr=False)
@@ -129,6 +136,9 @@ class DirectCRCTC(ContinuousLaw):
         if self.periodic_solver not in ("nonlinear", "linear"):
             raise ValueError("controller.periodic_solver must be 'nonlinear' or 'linear', got "
                              f"{self.periodic_solver!r}")
+        if self.periodic_law not in ("least_squares", "projected"):
+            raise ValueError("controller.periodic_law must be 'least_squares' or 'projected', got "
+                             f"{self.periodic_law!r}")
 
     @property
     def n_z(self) -> int:
@@ -191,14 +201,21 @@ class DirectCRCTC(ContinuousLaw):
         h = G @ pr_d + np.linalg.solve(Psi.T, self._kd @ e_r + self._kp @ e) + mdl.forces(q, qd)
         pr_dd = np.empty(mdl.n)
         pr_dd[rig] = acc + self._lam @ (vel - pd[rig])
-        if rho_rdd is None:  # eq. (9): the unactuated row fixes the flexible reference acceleration
-            rho_rdd = -(A[row, rig] @ pr_dd[rig] + h[row]) / A[row, fl]
+        # eq. (9): the flexible reference acceleration for which the unactuated row vanishes
+        row_rdd = -(A[row, rig] @ pr_dd[rig] + h[row]) / A[row, fl]
+        projected = rho_rdd is not None and self.periodic_law == "projected"  # eq. (25)
+        table_rdd = rho_rdd
+        if rho_rdd is None or projected:
+            rho_rdd = row_rdd
         pr_dd[fl] = rho_rdd
         tau = A @ pr_dd + h
         H = mdl.input_matrix(q)
         u = np.linalg.lstsq(H, tau, rcond=None)[0]  # eq. (10); eq. (23) when tau[row] != 0
+        # eq. (24)'s right-hand side tau[row] = A[row, fl] (rho_d'' - row_rdd); for eq. (25) tau[row] = 0 and
+        # the same value is the size of (26)'s right-hand side, M* N (row_rdd - rho_d'') up to its factor
+        residual = float(A[row, fl] * (table_rdd - row_rdd)) if projected else float(tau[row])
         return {"u": u, "z_dot": np.array([rho_rd, rho_rdd]), "tau": tau, "e": e, "e_r": e_r,
-                "rho_r": rho_r, "row": row}
+                "rho_r": rho_r, "row": row, "residual": residual}
 
     def evaluate(self, t: float, q: np.ndarray, qd: np.ndarray, z: np.ndarray) -> ControlOutput:
         """Input (10) and the reference-equation state derivative (9)."""
@@ -211,4 +228,4 @@ class DirectCRCTC(ContinuousLaw):
         out = self._solve(t, q, qd, z)
         return {"rho_r": out["rho_r"], "rho_r_dot": float(out["z_dot"][0]),
                 "e_rho": float(out["e"][self.model.flexible[0]]),
-                "residual": float(out["tau"][out["row"]])}
+                "residual": out["residual"]}

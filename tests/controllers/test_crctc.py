@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import dataclasses
+
 from dataclasses import dataclass
 
 import numpy as np
@@ -208,11 +210,33 @@ def test_periodic_reference(periodic: DirectCRCTC) -> None:
         assert abs(periodic.signals(t, q_off, qd_off, np.zeros(0))["residual"]) > 1e-4 * np.abs(u_off).max()
 
 
+@pytest.mark.slow
+def test_projected_law_satisfies_all_three_equations(periodic: DirectCRCTC) -> None:
+    """Eq. (25): with the flexible reference acceleration from the unactuated row, A p_r'' + h = H u holds
+    in all three rows (tau[row] = 0), u differs from the least-squares (23), and the logged residual is
+    the same A[row, fl] (rho_d'' - row's rho'') as (23)'s tau[row] (the size of (26)'s right-hand side)."""
+    projected = dataclasses.replace(periodic, periodic_law="projected")
+    mdl = periodic.model
+    rng = np.random.default_rng(25)
+    for t in rng.uniform(0.0, 4.0, 5):
+        q, qd = periodic.desired_state(t)
+        p = mdl.to_end_effector(q) + np.array([0.01, -0.01, 0.02])
+        pd = mdl.end_effector_velocity(q, qd) + np.array([0.02, 0.01, -0.05])
+        q_off, qd_off = mdl.from_end_effector(p), mdl.psi_jacobian(p) @ pd
+        z = np.zeros(0)
+        ls, pr = periodic._solve(t, q_off, qd_off, z), projected._solve(t, q_off, qd_off, z)
+        assert pr["tau"][pr["row"]] == 0.0 or abs(pr["tau"][pr["row"]]) < 1e-15 * np.abs(pr["tau"]).max()
+        assert_allclose(pr["residual"], ls["residual"], rtol=1e-10)
+        assert abs(pr["residual"]) > 1e-6
+        assert np.abs(pr["u"] - ls["u"]).max() > 1e-6
+
+
 @pytest.mark.parametrize(("kwargs", "key"), [
     ({"Lambda": (5.0, 5.0, 5.0)}, r"controller\.Lambda"),
     ({"K_D": (20.0, -1.0, 1.0)}, r"controller\.K_D"),
     ({"K_P": [[1.0, 0.0], [0.0, 1.0]]}, r"controller\.K_P"),
     ({"reference": "foo"}, r"controller\.reference"),
+    ({"periodic_law": "foo"}, r"controller\.periodic_law"),
 ])
 def test_bad_gains_raise(kwargs: dict, key: str) -> None:
     """Meaningless gains or an unknown reference raise ValueError naming the key."""
