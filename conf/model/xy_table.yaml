@@ -16,3 +16,4 @@ k: 0.46         # [N/m] spindle stiffness at the rims ("k = 0.46 [N/m]" in all s
 w: [30.0, 9.0, 20.0]        # [N] Coulomb friction forces at the rims (printed "w1 = 30 [Nm]", ...)
 friction_smoothing: 0.05    # [m/s] tanh regularisation of sign(v) (NOTES.md: why)
 kinematics: rigid           # rigid transverse (NOTES.md sec. 1); 'sheared' = y = r phi2, first order
+com_ratio: 1.0             # [-] App. D's lambda: transverse's centre of mass lambda d/2 from the left end

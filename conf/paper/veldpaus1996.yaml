@@ -55,6 +55,21 @@ paper:
         m_e s y'' theta of the equations (issue 15)
       alternatives:
         sheared: [model.kinematics=sheared]   # y = r phi2 when the transverse turns (the first pass)
+    transverse_centre_of_mass:
+      text: >-
+        App. D: "a11 = r[{J1/r^2 + m_s + (1/2) m_t lambda} + ...]" and "g33 = D r[{m_s + m_t - 1/2 m_t
+        lambda + ...} ...]"; lambda is not defined in what the scan kept; Table 1: l = 1.25 m, d = 1 m
+      reading: >-
+        lambda = 1, the transverse's centre of mass midway between the slideways (model.com_ratio=1)
+      why: >-
+        NOTES.md sec. 1, before the claims: with the centre of mass at lambda d/2 from the left end the
+        model's A = M Psi has exactly the two printed groups, the right end's share 1/2 m_t lambda in a11
+        and the left end's m_t - 1/2 m_t lambda in a31 (tested); a uniform bar centred between the
+        slideways gives lambda = 1. The bar is 0.25 m longer than d: the alternatives put all the overhang
+        on one side (centre of mass 0.375 or 0.625 m from the left end)
+      alternatives:
+        overhang_left: [model.com_ratio=0.75]
+        overhang_right: [model.com_ratio=1.25]
     friction_units:
       text: >-
         Table 1: "w1 = 30, w2 = 9, w3 = 20 [Nm]" (the Coulomb friction of the three coordinates)

@@ -56,11 +56,12 @@ class XYTable(MechanicalModel):
     w: tuple[float, float, float] = (30.0, 9.0, 20.0)  # [N] Coulomb friction forces at the rims
     friction_smoothing: float = 0.05  # [m/s] tanh smoothing velocity of sign(); 0 = exact sign
     kinematics: str = "rigid"  # "rigid" (a rigid transverse) or "sheared" (y = r phi2, first order)
+    com_ratio: float = 1.0  # [-] App. D's lambda: the transverse's centre of mass lambda d/2 from the left end
     n: int = field(default=3, init=False)
     m: int = field(default=2, init=False)
 
     def __post_init__(self) -> None:
-        for name in ("m_s", "m_t", "m_e", "l", "d", "r", "J1", "J2"):
+        for name in ("m_s", "m_t", "m_e", "l", "d", "r", "J1", "J2", "com_ratio"):
             require_positive(f"model.{name}", float(getattr(self, name)))
         require_positive("model.k", float(self.k), allow_zero=True)
         require_positive("model.friction_smoothing", float(self.friction_smoothing), allow_zero=True)
@@ -92,13 +93,13 @@ class XYTable(MechanicalModel):
         """The rigid transverse's kinetic energy T = 1/2 q'^T D q' + 1/2 v^T N v, v = B q' = [x_L', s', theta'].
 
         Returns (D, B, N, dB/dtheta, dN/dtheta, dN/ds) (NOTES sec. 1): theta = atan(rho), s = d/2 + r phi2,
-        the transverse's centre of mass at a = d/2 from the left pivot, its inertia m_t l^2/12 about it.
+        the transverse's centre of mass at a = lambda d/2 from the left pivot, its inertia m_t l^2/12 about it.
         """
         r, d = self.r, self.d
         th = np.arctan(self._rho(q))
         c, sn = np.cos(th), np.sin(th)
         s = 0.5 * d + r * q[1]
-        a = 0.5 * d
+        a = 0.5 * d * self.com_ratio
         D = np.diag([self.J1 + r**2 * self.m_s, self.J2, r**2 * self.m_s])
         B = np.array([[0.0, 0.0, r], [0.0, r, 0.0], [c**2 * r / d, 0.0, -c**2 * r / d]])
         dB = np.zeros((3, 3))
@@ -145,8 +146,10 @@ class XYTable(MechanicalModel):
             return D + B.T @ N @ B
         r2 = self.r**2
         beta = self.l**2 / (12.0 * self.d**2)
-        mt = self.m_t * r2 * np.array([[0.25 + beta, 0.0, 0.25 - beta], [0.0, 0.0, 0.0],
-                                       [0.25 - beta, 0.0, 0.25 + beta]])
+        right = 0.5 * self.com_ratio  # x_c = x_L + (lambda/2)(x_R - x_L): the right end's share
+        left = 1.0 - right
+        mt = self.m_t * r2 * np.array([[right**2 + beta, 0.0, right * left - beta], [0.0, 0.0, 0.0],
+                                       [right * left - beta, 0.0, left**2 + beta]])
         je = self._sheared_row(q)
         M = np.diag([self.J1 + r2 * self.m_s, self.J2 + r2 * self.m_e, r2 * self.m_s]) + mt
         return M + self.m_e * np.outer(je, je)

@@ -45,10 +45,13 @@ def c_star(model: XYTable, p: np.ndarray, pd: np.ndarray) -> np.ndarray:
     return Psi.T @ M @ model.psi_jacobian_rate(p, pd) + Psi.T @ model.coriolis_matrix(q, qd) @ Psi
 
 
-@pytest.fixture(scope="module", params=KINEMATICS)
+@pytest.fixture(scope="module", params=[(k, lam) for k in KINEMATICS for lam in (1.0, 1.25)],
+                ids=lambda p: f"{p[0]}-lambda{p[1]}")
 def model(request: pytest.FixtureRequest) -> XYTable:
-    """The table of Veldpaus (1996), Table 1, with each kinematics (rigid: the default; sheared)."""
-    return XYTable(kinematics=request.param)
+    """The table of Veldpaus (1996), Table 1, with each kinematics (rigid: the default; sheared) and
+    App. D's lambda (the transverse's centre of mass) at 1 (centred) and 1.25."""
+    kinematics, lam = request.param
+    return XYTable(kinematics=kinematics, com_ratio=lam)
 
 
 def test_mass_matrix_symmetric_positive_definite(model: XYTable) -> None:
@@ -142,7 +145,7 @@ def test_integrated_energy_balance(kinematics: str, forced: bool) -> None:
 def positions(model: XYTable, q: np.ndarray) -> dict[str, np.ndarray]:
     """The rigid transverse's points from its geometry alone (NOTES sec. 1), written independently of
     the model's code: slides on their slideways, the transverse pivoted on the left slide at
-    (x_L, -d/2) and passing through (x_R, d/2), its centre of mass d/2 from the pivot, the end-effector
+    (x_L, -d/2) and passing through (x_R, d/2), its centre of mass lambda d/2 from the pivot, the end-effector
     s = d/2 + r phi2 from the pivot. Works for complex q (complex-step differentiation)."""
     r, d = model.r, model.d
     x_r, x_l = r * q[0], r * q[2]
@@ -150,7 +153,8 @@ def positions(model: XYTable, q: np.ndarray) -> dict[str, np.ndarray]:
     s = d / 2 + r * q[1]
     along = np.array([np.sin(th), np.cos(th)])
     pivot = np.array([x_l, -d / 2 + 0 * x_l])
-    return {"right": np.array([x_r, d / 2 + 0 * x_r]), "left": pivot, "centre": pivot + d / 2 * along,
+    centre = pivot + model.com_ratio * d / 2 * along
+    return {"right": np.array([x_r, d / 2 + 0 * x_r]), "left": pivot, "centre": centre,
             "effector": pivot + s * along, "theta": np.array([th])}
 
 
@@ -165,10 +169,11 @@ def complex_step_jacobian(f: Callable[[np.ndarray], np.ndarray], q: np.ndarray) 
     return np.column_stack(cols)
 
 
-def test_rigid_mass_matrix_from_point_jacobians() -> None:
+@pytest.mark.parametrize("com_ratio", [1.0, 0.75, 1.25])
+def test_rigid_mass_matrix_from_point_jacobians(com_ratio: float) -> None:
     """M(q) = J1 e1 e1^T + J2 e2 e2^T + sum_points m J^T J + (m_t l^2/12) J_theta^T J_theta, with the
     Jacobians of the exact positions by the complex step, agrees with the model to 1e-12 (relative)."""
-    model = XYTable()
+    model = XYTable(com_ratio=com_ratio)
     rng = np.random.default_rng(21)
     masses = {"right": model.m_s, "left": model.m_s, "centre": model.m_t, "effector": model.m_e}
     for _ in range(N_SAMPLES):
@@ -312,9 +317,10 @@ def test_stiffness_acts_on_theta_only_and_third_row_unactuated(model: XYTable) -
 
 
 def test_appendix_d_a11(model: XYTable) -> None:
-    """(M Psi)[0, 0] = r [J1/r^2 + m_s + 1/2 m_t lambda + m_e sigma lambda^(2/3)], sigma = 1/2 + y/d
-    (App. D's a11 "r[{J1/r^2 + m_s + 1/2 m_t lambda} + ...]"): lambda = cos^3 theta = (1 + rho^2)^(-3/2)
-    for the rigid transverse, lambda = 1 for the sheared one."""
+    """(M Psi)[0, 0] = r [J1/r^2 + m_s + 1/2 m_t lambda + m_e sigma cos^2 theta], sigma = 1/2 + y/d
+    (App. D's a11 "r[{J1/r^2 + m_s + 1/2 m_t lambda} + ...]"): lambda = lambda_c cos^3 theta with
+    cos^3 theta = (1 + rho^2)^(-3/2) for the rigid transverse, 1 for the sheared one, and lambda_c the
+    centre-of-mass ratio (model.com_ratio)."""
     rng = np.random.default_rng(12)
     mdl = model
     for _ in range(N_SAMPLES):
@@ -322,9 +328,13 @@ def test_appendix_d_a11(model: XYTable) -> None:
         q = mdl.from_end_effector(p)
         A = mdl.mass_matrix(q) @ mdl.psi_jacobian(p)
         sigma = 0.5 + p[1] / mdl.d
-        lam = (1.0 + p[2] ** 2) ** -1.5 if mdl.is_rigid else 1.0
-        a11 = mdl.r * (mdl.J1 / mdl.r**2 + mdl.m_s + 0.5 * mdl.m_t * lam + mdl.m_e * sigma * lam ** (2 / 3))
+        c3 = (1.0 + p[2] ** 2) ** -1.5 if mdl.is_rigid else 1.0
+        lam = mdl.com_ratio * c3
+        a11 = mdl.r * (mdl.J1 / mdl.r**2 + mdl.m_s + 0.5 * mdl.m_t * lam + mdl.m_e * sigma * c3 ** (2 / 3))
         assert_allclose(A[0, 0], a11, rtol=1e-12)
+        # the left end's share, App. D's "m_s + m_t - 1/2 m_t lambda" (in g33): A[2, 0] = (m31 + m33)/r
+        a31 = mdl.r * (mdl.m_s + mdl.m_t - 0.5 * mdl.m_t * lam + mdl.m_e * (1.0 - sigma * c3 ** (2 / 3)))
+        assert_allclose(A[2, 0], a31, rtol=1e-12)
 
 
 def linearised_rest(model: XYTable) -> tuple[np.ndarray, np.ndarray]:
