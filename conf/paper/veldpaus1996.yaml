@@ -39,6 +39,37 @@ paper:
         k_n_per_cm: [model.k=46]     # "0.46 N/cm" (a dropped "c" of the scan)
         k_n_per_mm: [model.k=460]    # "0.46 N/mm" (a dropped "m"): meets both criteria above
         k_torsional: [model.k=4600]  # 0.46 N m/rad on the belt-wheel angles, literally App. A's K
+    transverse_kinematics:
+      text: >-
+        App. A (lost in the scan) gave the Lagrangian; App. B: "p3* = (r/d)(phi1 - phi3)"; App. D's
+        surviving fragments "s*" and "a11 = r[{J1/r^2 + m_s + (1/2) m_t lambda} + ... m_e s* p2* ...]"
+      reading: >-
+        a rigid transverse pivoted on the left slide and sliding through the right one: tan(theta) = p3*,
+        the end-effector at s = d/2 + r phi2 along it (model.kinematics=rigid)
+      why: >-
+        NOTES.md sec. 1, before any claim was looked at: the mechanism's transverse is one rigid bar
+        whose ends move independently, so its rotation and the end-effector's exact position follow from
+        the geometry; App. D's s* is then sqrt(1 + p3*^2) (the end-effector's distance along the bar per
+        unit of y + d/2) and a11's lambda is cos^3(theta), 1 at rest. The first pass's sheared reading
+        (y = r phi2 whatever the rotation) agrees to first order in the kinematics and drops the term
+        m_e s y'' theta of the equations (issue 15)
+      alternatives:
+        sheared: [model.kinematics=sheared]   # y = r phi2 when the transverse turns (the first pass)
+    transverse_centre_of_mass:
+      text: >-
+        App. D: "a11 = r[{J1/r^2 + m_s + (1/2) m_t lambda} + ...]" and "g33 = D r[{m_s + m_t - 1/2 m_t
+        lambda + ...} ...]"; lambda is not defined in what the scan kept; Table 1: l = 1.25 m, d = 1 m
+      reading: >-
+        lambda = 1, the transverse's centre of mass midway between the slideways (model.com_ratio=1)
+      why: >-
+        NOTES.md sec. 1, before the claims: with the centre of mass at lambda d/2 from the left end the
+        model's A = M Psi has exactly the two printed groups, the right end's share 1/2 m_t lambda in a11
+        and the left end's m_t - 1/2 m_t lambda in a31 (tested); a uniform bar centred between the
+        slideways gives lambda = 1. The bar is 0.25 m longer than d: the alternatives put all the overhang
+        on one side (centre of mass 0.375 or 0.625 m from the left end)
+      alternatives:
+        overhang_left: [model.com_ratio=0.75]
+        overhang_right: [model.com_ratio=1.25]
     friction_units:
       text: >-
         Table 1: "w1 = 30, w2 = 9, w3 = 20 [Nm]" (the Coulomb friction of the three coordinates)
@@ -118,7 +149,14 @@ paper:
       overrides: [integrator=rk45, sim.initial=given, "sim.p0=[0,0,0]", "sim.pd0=[0,0,0]"]
     floquet:
       kind: reference_floquet
-      description: monodromy of the reference equation linearised along the desired circle (secs. 6-7)
+      description: >-
+        monodromy of the reference equation linearised along the desired circle without friction, as
+        eq. (12) is printed (secs. 6-7)
+    floquet_simulated:
+      kind: simulated_floquet
+      description: >-
+        monodromy of the reference equation that is simulated: eq. (21) with the smoothed friction,
+        linearised about rho = 0 along the desired circle (secs. 6-7, NOTES.md sec. 5)
     fig7:
       description: off-line periodic reference (two-point BVP, sec. 8.2), Runge-Kutta, no initial error
       overrides: [integrator=rk45, controller.reference=periodic, sim.initial=desired, sim.duration=20.0]
@@ -126,6 +164,12 @@ paper:
       description: off-line periodic reference, Euler, starting at the origin at rest (sec. 8.5)
       overrides: [integrator=euler, controller.reference=periodic, sim.initial=given, "sim.p0=[0,0,0]",
                   "sim.pd0=[0,0,0]", sim.duration=40.0]
+    fig7_projected:
+      description: >-
+        fig7 with the alternative law of sec. 8.7, eq. (25): the control law (8) with the off-line
+        periodic reference, the flexible acceleration from the unactuated row (error equation 26)
+      overrides: [integrator=rk45, controller.reference=periodic, controller.periodic_law=projected,
+                  sim.initial=desired, sim.duration=20.0]
     fig4_kp_x10:
       description: >-
         fig4 with the proportional gains raised tenfold (secs. 5.3, 5.6: "instability occurring when the
@@ -146,6 +190,7 @@ paper:
         - {y: [u1, u2], ylabel: "Input [N m]", paper_ylim: [-0.5, 0.5]}
         - {kind: xy, x: x, y: y, ref: [x_d, y_d], xlabel: "X-coordinate [m]", ylabel: "Y-coordinate [m]",
            paper_xlim: [-0.2, 0.2], paper_ylim: [-0.15, 0.1]}
+        - {y: [theta], ylabel: "Deformation theta [rad]"}
     fig4:
       experiments: [fig4]
       title: "Fig. 4: Euler integration, initial tracking error (start at the origin at rest)"
@@ -155,6 +200,7 @@ paper:
         - {y: [u1, u2], ylabel: "Input [N m]", paper_ylim: [-2.0, 2.0]}
         - {kind: xy, x: x, y: y, ref: [x_d, y_d], xlabel: "X-coordinate [m]", ylabel: "Y-coordinate [m]",
            paper_xlim: [-0.2, 0.2]}
+        - {y: [theta], ylabel: "Deformation theta [rad]"}
     fig5:
       experiments: [fig5]
       title: "Fig. 5: adaptive Runge-Kutta, no initial tracking error"
@@ -164,6 +210,7 @@ paper:
         - {y: [u1, u2], ylabel: "Input [N m]", paper_ylim: [-40.0, 40.0]}
         - {kind: xy, x: x, y: y, ref: [x_d, y_d], xlabel: "X-coordinate [m]", ylabel: "Y-coordinate [m]",
            paper_xlim: [-0.2, 0.2], paper_ylim: [-0.15, 0.1]}
+        - {y: [theta], ylabel: "Deformation theta [rad]"}
     fig6:
       experiments: [fig6]
       title: "Fig. 6: adaptive Runge-Kutta, initial tracking error (start at the origin at rest)"
@@ -172,10 +219,15 @@ paper:
         - {y: [e_x, e_y], ylabel: "Tracking error [m]", paper_ylim: [-0.5, 0.5]}
         - {y: [u1, u2], ylabel: "Input [N m]", paper_ylim: [-50.0, 50.0]}
         - {kind: xy, x: x, y: y, ref: [x_d, y_d], xlabel: "X-coordinate [m]", ylabel: "Y-coordinate [m]"}
+        - {y: [theta], ylabel: "Deformation theta [rad]"}
     floquet:
       experiments: [floquet]
       kind: floquet
-      title: "Floquet multipliers of the linearised reference equation (eq. 14), T = 2 s"
+      title: "Floquet multipliers of the linearised reference equation (eq. 14) without friction, T = 2 s"
+    floquet_simulated:
+      experiments: [floquet_simulated]
+      kind: floquet
+      title: "Floquet multipliers of the simulated reference equation (eq. 21, smoothed friction), T = 2 s"
     fig7:
       experiments: [fig7]
       title: "Fig. 7: off-line periodic reference (two-point BVP), Runge-Kutta, no initial error"
@@ -185,6 +237,7 @@ paper:
         - {kind: xy, x: x, y: y, ref: [x_d, y_d], xlabel: "X-coordinate [m]", ylabel: "Y-coordinate [m]",
            paper_xlim: [-0.2, 0.1], paper_ylim: [-0.2, 0.2]}
         - {y: [residual], ylabel: "Residual of eq. (24) [N m]"}
+        - {y: [theta], ylabel: "Deformation theta [rad]"}
     fig8:
       experiments: [fig8]
       title: "Fig. 8: off-line periodic reference, Euler, start at the origin at rest"
@@ -194,3 +247,12 @@ paper:
         - {y: [u1, u2], ylabel: "Input [N m]", paper_ylim: [-0.2, 0.2]}
         - {kind: xy, x: x, y: y, ref: [x_d, y_d], xlabel: "X-coordinate [m]", ylabel: "Y-coordinate [m]",
            paper_xlim: [-2.0, 4.0], paper_ylim: [-0.3, 0.2]}
+        - {y: [theta], ylabel: "Deformation theta [rad]"}
+    fig7_projected:
+      experiments: [fig7_projected]
+      title: "Sec. 8.7, eq. (25): off-line periodic reference with the control law (8), Runge-Kutta"
+      panels:
+        - {y: [e_x, e_y], scale: 1000.0, ylabel: "Tracking error [mm]"}
+        - {y: [u1, u2], ylabel: "Input [N m]"}
+        - {y: [residual], ylabel: "A33 (rho_d'' - rho'' of eq. 9) [N m], eq. (26)"}
+        - {y: [theta], ylabel: "Deformation theta [rad]"}
