@@ -32,8 +32,9 @@ with ``b = B_p^T P e_m`` (the output ``C_m e_m`` of (19) with ``C_m = B_p^T P``,
 (``lyapunov_rate_terms`` evaluates the right-hand side; the tests check it against dV/dt).
 
 Controller state z = [tau_r (2), tau_r' (2), W_D (2x2xb), W_C (2x2xb), W_g (2xb), W_h (2xb)],
-b = n_terms, so n_z = 4 + 12 n_terms. The full reference model needs no further state: tau_d' and tau_d''
-are functions of (t, q, q', tau, tau', W) (the weights' rates are the update law).
+b = n_terms, so n_z = 4 + 12 n_terms. With ``derivative_source="estimated"`` or ``"plant"`` the full
+reference model needs no further state: tau_d' and tau_d'' are functions of (t, q, q', tau, tau', W) (the
+weights' rates are the update law); ``"differentiator"`` appends its state y (3x2), n_z = 10 + 12 n_terms.
 """
 
 from __future__ import annotations
@@ -84,8 +85,13 @@ class FATAdaptive(ContinuousLaw):
         ``tau_dd = tau_d + K_r^-1 (B_r tau_d' + J_r tau_d'')`` in (9) and (16), so tau_r - tau_d decays
         by the homogeneous reference dynamics (NOTES.md sec. 2a).
     derivative_source
-        Where the full model's q'', q''' come from: ``"estimated"`` (D^, C^, g^ in eq. 3; realisable)
-        or ``"plant"`` (true D, C, g: a diagnostic oracle). Ignored by ``"reduced"``.
+        Where the full model's tau_d', tau_d'' come from: ``"differentiator"`` (a third-order linear
+        differentiator of the computed tau_d, bandwidth ``differentiator_bandwidth``; realisable, 6 more
+        states), ``"estimated"`` (q'', q''' from D^, C^, g^ in eq. 3; realisable) or ``"plant"`` (q'', q'''
+        of the true D, C, g: a diagnostic oracle). Ignored by ``"reduced"``.
+    differentiator_bandwidth
+        w_f [rad/s] of the differentiator, whose error dynamics have the triple pole -w_f
+        (papers/fat2010/NOTES.md sec. 2b).
     """
 
     model: Any
@@ -106,6 +112,7 @@ class FATAdaptive(ContinuousLaw):
     elbow: int = 1
     reference_model: str = "full"
     derivative_source: str = "estimated"
+    differentiator_bandwidth: float = 600.0
     _lam: np.ndarray = field(init=False, repr=False)
     _kd: np.ndarray = field(init=False, repr=False)
     _mm: dict = field(init=False, repr=False)
@@ -132,9 +139,10 @@ class FATAdaptive(ContinuousLaw):
         if self.reference_model not in ("reduced", "full"):
             raise ValueError("controller.reference_model must be 'reduced' or 'full', got "
                              f"{self.reference_model!r}")
-        if self.derivative_source not in ("estimated", "plant"):
-            raise ValueError("controller.derivative_source must be 'estimated' or 'plant', got "
-                             f"{self.derivative_source!r}")
+        if self.derivative_source not in ("estimated", "plant", "differentiator"):
+            raise ValueError("controller.derivative_source must be 'estimated', 'plant' or 'differentiator', "
+                             f"got {self.derivative_source!r}")
+        positive("differentiator_bandwidth", self.differentiator_bandwidth)
         if self.reference_model == "full" and self.derivative_source == "estimated" and np.any(d0 <= 0):
             raise ValueError(f"controller.D0 must be > 0 for reference_model=full with estimated derivatives "
                              f"(q'' = D^-1 (tau - C^ q' - g^)), got {self.D0!r}")
@@ -149,8 +157,12 @@ class FATAdaptive(ContinuousLaw):
 
     # --- state layout --------------------------------------------------------------------------
     @property
+    def _uses_differentiator(self) -> bool:
+        return self.reference_model == "full" and self.derivative_source == "differentiator"
+
+    @property
     def n_z(self) -> int:
-        return 4 + 12 * int(self.n_terms)
+        return 4 + 12 * int(self.n_terms) + (6 if self._uses_differentiator else 0)
 
     @property
     def C_m(self) -> np.ndarray:
@@ -158,7 +170,8 @@ class FATAdaptive(ContinuousLaw):
         return self._mm["B_p"].T @ self._P
 
     def unpack(self, z: np.ndarray) -> dict[str, np.ndarray]:
-        """Views of z: tau_r, tau_r', W_D (2,2,b), W_C (2,2,b), W_g (2,b), W_h (2,b)."""
+        """Views of z: tau_r, tau_r', W_D (2,2,b), W_C (2,2,b), W_g (2,b), W_h (2,b) and, with the
+        differentiator, its state y (3, 2): rows estimate tau_d, tau_d', tau_d''."""
         b = int(self.n_terms)
         z = np.asarray(z, dtype=float)
         o = 4
@@ -166,7 +179,10 @@ class FATAdaptive(ContinuousLaw):
         WC = z[o + 4 * b:o + 8 * b].reshape(2, 2, b)
         Wg = z[o + 8 * b:o + 10 * b].reshape(2, b)
         Wh = z[o + 10 * b:o + 12 * b].reshape(2, b)
-        return {"x_m": z[:4], "D": WD, "C": WC, "g": Wg, "h": Wh}
+        out = {"x_m": z[:4], "D": WD, "C": WC, "g": Wg, "h": Wh}
+        if self._uses_differentiator:
+            out["y"] = z[o + 12 * b:o + 12 * b + 6].reshape(3, 2)
+        return out
 
     def basis(self, t: float) -> np.ndarray:
         return fourier_basis(float(t), int(self.n_terms), float(self.period))
@@ -201,8 +217,13 @@ class FATAdaptive(ContinuousLaw):
         x_p = np.concatenate([tau, taud])
         mm = self._mm
         tau_dd = tau_d
-        if self.reference_model == "full":  # tau_dd = tau_d + K_r^-1 (B_r tau_d' + J_r tau_d''), J_r = I
+        dy = np.zeros(6 if self._uses_differentiator else 0)
+        if self._uses_differentiator:
+            td1, td2 = W["y"][1], W["y"][2]
+            dy = self._differentiator_rate(W["y"], tau_d).ravel()
+        elif self.reference_model == "full":
             td1, td2 = self._tau_d_rates(t, q, qd, W, zz, er, tau, taud)
+        if self.reference_model == "full":  # tau_dd = tau_d + K_r^-1 (B_r tau_d' + J_r tau_d''), J_r = I
             w = float(self.omega_r)
             tau_dd = tau_d + (2.0 * float(self.zeta_r) / w) * td1 + td2 / w**2
         u = mm["Theta"] @ x_p + mm["Psi"] @ tau_dd + est["h"]  # (16)
@@ -216,9 +237,21 @@ class FATAdaptive(ContinuousLaw):
         dWg = -gm["g"] * (np.outer(s, zz) + sg * W["g"])
         dWh = -gm["h"] * (np.outer(bvec, zz) + sg * W["h"])
         z_dot = np.concatenate([mm["A_m"] @ x_m + mm["B_m"] @ tau_dd, dWD.ravel(), dWC.ravel(),
-                                dWg.ravel(), dWh.ravel()])
+                                dWg.ravel(), dWh.ravel(), dy])
         return {"u": u, "z_dot": z_dot, "tau_d": tau_d, "tau_dd": tau_dd, "tau": tau, "e_m": e_m, "est": est,
                 "er": er}
+
+    def _differentiator_rate(self, y: np.ndarray, tau_d: np.ndarray) -> np.ndarray:
+        """Third-order linear differentiator of tau_d (NOTES.md sec. 2b): with r = tau_d - y_0,
+
+            y_0' = y_1 + 3 w_f r,   y_1' = y_2 + 3 w_f^2 r,   y_2' = w_f^3 r,
+
+        error polynomial (p + w_f)^3; y_1 = w_f^2 (3 p + w_f)/(p + w_f)^3 tau_d' (no first-order lag),
+        y_2 = w_f^3/(p + w_f)^3 tau_d'' (lag 3/w_f). tau_d is a function of the measured q, q' and the
+        weights, so the source is realisable; it adds no algebraic loop (u reads y, not y')."""
+        w = float(self.differentiator_bandwidth)
+        r = tau_d - y[0]
+        return np.stack([y[1] + 3.0 * w * r, y[2] + 3.0 * w * w * r, w**3 * r])
 
     def _link_accel_jerk(self, t: float, q: np.ndarray, qd: np.ndarray, tau: np.ndarray, taud: np.ndarray,
                          est: dict, est_rate: dict) -> tuple[np.ndarray, np.ndarray]:
@@ -316,6 +349,8 @@ class FATAdaptive(ContinuousLaw):
         W["D"][1, 1, 0] = c * float(self.D0[1])
         out = self._solve(t0, np.asarray(q0, float), np.asarray(qd0, float), z)
         z[:2] = out["tau_d"]
+        if self._uses_differentiator:  # y_0(t0) = tau_d(t0), rate estimates 0 (as tau_r'(t0) = 0)
+            W["y"][0] = out["tau_d"]
         return z
 
     def evaluate(self, t: float, q: np.ndarray, qd: np.ndarray, z: np.ndarray) -> ControlOutput:
