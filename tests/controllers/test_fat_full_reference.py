@@ -156,3 +156,58 @@ def test_printed_kd_runs_with_the_full_model_and_not_with_the_reduced_one():
     reduced = _max_error(FATAdaptive(MODEL, CIRCLE, K_d=(0.1, 0.1), reference_model="reduced"), 2.0, 1.0)
     assert full < 0.15
     assert reduced > 0.25
+
+
+def _differentiate(ctrl, f, t_end):
+    """Integrate the differentiator's own equations on a given signal f(t) (returns y at t_end)."""
+    from scipy.integrate import solve_ivp
+    sol = solve_ivp(lambda t, y: ctrl._differentiator_rate(y.reshape(3, 2), f(t)[0]).ravel(), (0.0, t_end),
+                    np.zeros(6), method="LSODA", rtol=1e-10, atol=1e-12)
+    assert sol.success
+    return sol.y[:, -1].reshape(3, 2)
+
+
+def test_differentiator_is_exact_on_a_quadratic_in_steady_state():
+    """A third-order differentiator reproduces [f, f', f''] of a polynomial of degree 2 once its error
+    (p + w_f)^3 has decayed (NOTES.md sec. 2b)."""
+    ctrl = FATAdaptive(MODEL, CIRCLE, derivative_source="differentiator", differentiator_bandwidth=200.0)
+    c = np.array([[0.3, -1.0], [2.0, 0.5], [-1.5, 4.0]])  # f = c0 + c1 t + c2 t^2, per link
+
+    def f(t):
+        return (c[0] + c[1] * t + c[2] * t * t, c[1] + 2 * c[2] * t, 2 * c[2])
+    y = _differentiate(ctrl, f, 0.5)
+    np.testing.assert_allclose(y, np.stack(f(0.5)), rtol=1e-7, atol=1e-7)
+
+
+def test_differentiator_on_a_sinusoid_has_the_stated_transfer_functions():
+    """Second route: y_1/f = p w^2 (3p + w)/(p + w)^3 and y_2/f = p^2 w^3/(p + w)^3 at p = j omega,
+    against a simulation of the state equations on sin(omega t)."""
+    w_f, om = 100.0, 30.0
+    ctrl = FATAdaptive(MODEL, CIRCLE, derivative_source="differentiator", differentiator_bandwidth=w_f)
+    t_end = 1.0
+
+    def f(t):
+        return (np.array([np.sin(om * t), 0.0]),)
+    y = _differentiate(ctrl, f, t_end)
+    p = 1j * om
+    for row, H in ((1, p * w_f**2 * (3 * p + w_f) / (p + w_f) ** 3), (2, p * p * w_f**3 / (p + w_f) ** 3)):
+        expected = np.imag(H * np.exp(1j * om * t_end))  # steady response to Im(exp(j om t))
+        np.testing.assert_allclose(y[row, 0], expected, rtol=1e-5, atol=1e-8)
+        np.testing.assert_allclose(y[row, 1], 0.0, atol=1e-12)
+
+
+def test_differentiator_state_is_appended_and_starts_at_tau_d():
+    ctrl = FATAdaptive(MODEL, CIRCLE, n_terms=5, K_d=(0.1, 0.1), D0=(0.0, 0.0), derivative_source="differentiator")
+    assert ctrl.n_z == 10 + 12 * 5
+    z = ctrl.initial_state(0.0, np.array([-0.184, 1.94, -0.184, 1.94]), np.zeros(4))
+    y = ctrl.unpack(z)["y"]
+    np.testing.assert_allclose(y[0], z[:2], rtol=0, atol=0)  # y_0(0) = tau_d(0) = tau_r(0)
+    np.testing.assert_allclose(y[1:], 0.0, atol=0)
+    out = ctrl.evaluate(0.0, np.array([-0.184, 1.94, -0.184, 1.94]), np.zeros(4), z)
+    assert out.z_dot.shape == (ctrl.n_z,)
+    np.testing.assert_allclose(out.z_dot[-6:-4], 0.0, atol=1e-12)  # y_0' = y_1 + 3 w r = 0 at the start
+
+
+def test_differentiator_bandwidth_must_be_positive():
+    with pytest.raises(ValueError, match="differentiator_bandwidth"):
+        FATAdaptive(MODEL, CIRCLE, derivative_source="differentiator", differentiator_bandwidth=0.0)
