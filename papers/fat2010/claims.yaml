@@ -8,63 +8,54 @@
 - id: fig2_converges_to_circle
   figure: fig2
   experiments: [adaptive]
-  kind: check
-  statement: "the end-point trajectory converges nicely to the desired trajectory (run of record, K_d = diag(5, 5))"
+  statement: "the end-point trajectory converges nicely to the desired trajectory (printed K_d = diag(0.1, 0.1))"
   metric: max_abs
   args: {experiment: adaptive, signals: [e_x, e_y], t_min: 8.0}
   paper: 0.0
   unit: m
   tolerance: {abs: 0.01}
   source: sec. 3, fig. 2
-  note: "check, not evidence: the run's K_d = 5 (printed 0.1), gamma_g = 500 and D0 were picked from 22 runs against this 1 cm threshold and fig3's 3 s (NOTES.md sec. 6); 'very small' (fig. 2 caption) read as below 1 cm over the last 2 s. The printed gain: fig2_printed_kd_converges"
+  controls:
+    - id: no_adaptation
+      overrides: [controller.gamma_D=1.0e-9, controller.gamma_C=1.0e-9, controller.gamma_g=1.0e-9, controller.gamma_h=1.0e-9]
+      why: "adaptation off: the FAT estimates frozen at their initial weights (D^ = diag(0.5, 0.1), g^ = 0)"
+    - id: estimated_rates
+      overrides: [controller.derivative_source=estimated, controller.gamma_g=500.0]
+      why: "the first reading of the rates: q'' and q''' by inverting D^ in eq. (3), which caps gamma_g (it stalls for gamma_g >= 700; 500 is the largest that ran)"
+  note: "'very small' (fig. 2 caption) read as below 1 cm over the last 2 s of the 10 s run (the reading of the first delivery, kept). Run of record (issue 18, second pass): printed K_d, tau_d rates by a differentiator of tau_d, gamma_g = 2000 by the rule of NOTES.md sec. 2b (stability and fig. 3's printed axes, written before its runs; the first pass had seen the oracle rates pass at 2000: disclosed there). The first delivery's K_d = 5 run is the alternative K_d/run_of_record_kd5_estimated"
 - id: fig3_transient_vanishes_quickly
   figure: fig3
   experiments: [adaptive]
-  kind: check
-  statement: "the transient response vanishes very quickly (run of record, K_d = diag(5, 5))"
+  statement: "the transient response vanishes very quickly (printed K_d = diag(0.1, 0.1))"
   metric: settling_time_norm
   args: {experiment: adaptive, signals: [e_x, e_y], threshold: 0.02}
   paper: "small"
   unit: s
   tolerance: {range: [0.0, 3.0]}
   source: sec. 3, fig. 3
-  note: "check, not evidence: gains tuned against it together with fig2_converges_to_circle (NOTES.md sec. 6); time after which the end-point error stays below 2 cm, 'quickly' read as within 3 s of the 10 s panel. The printed gain: fig3_printed_kd_transient"
-- id: fig2_printed_kd_converges
-  figure: adaptive_printed_kd_xy
-  experiments: [adaptive_printed_kd]
-  statement: "the end-point trajectory converges nicely to the desired trajectory (with the printed K_d = diag(0.1, 0.1))"
-  metric: max_abs
-  args: {experiment: adaptive_printed_kd, signals: [e_x, e_y], t_min: 8.0}
-  paper: 0.0
-  unit: m
-  tolerance: {abs: 0.01}
-  source: sec. 3, fig. 2
   controls:
-    - id: reduced_reference_model
-      overrides: [controller.reference_model=reduced]
-      why: "the first delivery's reading of (7) without the tau_d', tau_d'' terms (tau_dd read as tau_d)"
     - id: no_adaptation
       overrides: [controller.gamma_D=1.0e-9, controller.gamma_C=1.0e-9, controller.gamma_g=1.0e-9, controller.gamma_h=1.0e-9]
       why: "adaptation off: the FAT estimates frozen at their initial weights (D^ = diag(0.5, 0.1), g^ = 0)"
-  note: "'very small' (fig. 2 caption) read as below 1 cm over the last 2 s of the 10 s run, as fig2_converges_to_circle; full reference model, tau_d', tau_d'' from the estimated dynamics, the other gains as tuned for the K_d = 5 run. Fails at 2.0 cm (a lightly damped 3 Hz oscillation, NOTES.md sec. 5); it depends on tau_d_rates: with exact rates and gamma_g = 2000 it passes (NOTES.md, 'Controls, kinds and assumptions')"
-- id: fig3_printed_kd_transient
-  figure: adaptive_printed_kd_xy
-  experiments: [adaptive_printed_kd]
-  statement: "the transient response vanishes very quickly (with the printed K_d = diag(0.1, 0.1))"
-  metric: settling_time_norm
-  args: {experiment: adaptive_printed_kd, signals: [e_x, e_y], threshold: 0.02}
-  paper: "small"
-  unit: s
-  tolerance: {range: [0.0, 3.0]}
-  source: sec. 3, fig. 3
+    - id: estimated_rates
+      overrides: [controller.derivative_source=estimated, controller.gamma_g=500.0]
+      why: "the first reading of the rates: q'' and q''' by inverting D^ in eq. (3), which caps gamma_g (it stalls for gamma_g >= 700; 500 is the largest that ran)"
+  note: "time after which the end-point error stays below 2 cm, 'quickly' read as within 3 s of fig. 3's 0-10 s panel (the reading of the first delivery, kept); same run of record and disclosure as fig2_converges_to_circle. inf = never below 2 cm for good within 10 s"
+- id: kd_quarter_is_not_needed
+  figure: sweep_kd
+  experiments: [sweep_kd0.1, sweep_kd0.25, sweep_kd1, sweep_kd5]
+  statement: "after (14): K_d > (1/4) I; sec. 3 uses K_d = diag(0.1, 0.1): the condition is the proof's, and the printed 0.1 below it tracks as well, to an order of magnitude, as the K_d above it"
+  metric: late_error_ratio_to_best
+  args: {experiments: [sweep_kd0.1, sweep_kd0.25, sweep_kd1, sweep_kd5], signals: [e_x, e_y], t_min: 8.0}
+  paper: 1.0
+  unit: "-"
+  tolerance: {range: [0.1, 10.0]}
+  source: sec. 2.B after (14), sec. 3
   controls:
     - id: reduced_reference_model
-      overrides: [controller.reference_model=reduced]
-      why: "the first delivery's reading of (7) without the tau_d', tau_d'' terms"
-    - id: no_adaptation
-      overrides: [controller.gamma_D=1.0e-9, controller.gamma_C=1.0e-9, controller.gamma_g=1.0e-9, controller.gamma_h=1.0e-9]
-      why: "adaptation off: the FAT estimates frozen at their initial weights"
-  note: "new (issue 18): the fig. 3 statement on the printed-gain run; time after which the end-point error stays below 2 cm, 'quickly' read as within 3 s of fig. 3's 0-10 s panel (the same reading as fig3_transient_vanishes_quickly). inf = never below 2 cm for good within 10 s"
+      overrides: [controller.reference_model=reduced, controller.gamma_g=500.0]
+      why: "the first delivery's reading of (7) without the tau_d', tau_d'' terms (tau_dd read as tau_d; gamma_g 500, the largest its lag allows): there small K_d oscillates (0.30 m at K_d = 0.1 against 9 mm at 5, NOTES.md sec. 6)"
+  note: "new (issue 18, second pass). max |e| over 8-10 s at the printed K_d = 0.1 over the smallest such value at K_d = 0.25, 1, 5 (the run of record otherwise); 'as well' read as within a factor 10 either way. K_d > I/4 is the sufficient condition of the chapter's (26) with Q_m = I (NOTES.md sec. 2c); the claim says the loop does not need it, which the chapter's own choice of 0.1 implies"
 
 # --- fig. 5: D estimates ----------------------------------------------------------------------------------
 - id: fig5_D_within_axes
@@ -79,9 +70,12 @@
   tolerance: {range: [0.95, 1.0]}
   source: fig. 5
   controls:
-    - id: reduced_reference_model
-      overrides: [controller.reference_model=reduced]
-      why: "the first delivery's reading of (7) without the tau_d', tau_d'' terms"
+    - id: no_adaptation
+      overrides: [controller.gamma_D=1.0e-9, controller.gamma_C=1.0e-9, controller.gamma_g=1.0e-9, controller.gamma_h=1.0e-9]
+      why: "adaptation off: D^ = diag(0.5, 0.1) throughout, inside every printed axis (the reading under which the axis claims passed trivially)"
+    - id: estimated_rates
+      overrides: [controller.derivative_source=estimated, controller.gamma_g=500.0]
+      why: "the first reading of the rates (D^ inverted in eq. 3), gamma_g 500"
   note: "one claim for the four panels (they measured one thing: fig5_D11/D12/D21/D22_within_axis before): the smallest over the four elements of the fraction of samples inside the printed axis; 0.95 allows the first-second transient. Per element: D^11, D^12 1.0, D^21 0.999 (dips to -0.053), D^22 0.48 (swings over [0.069, 0.246] in the first seconds). The D0 and gamma_D alternatives do not rescue it; another start of the circle does (assumption circle_start, nearest_to_start: 1.0)"
 - id: fig5_D_offdiag_dips_below_zero
   figure: fig5
@@ -97,9 +91,9 @@
     - id: no_adaptation
       overrides: [controller.gamma_D=1.0e-9, controller.gamma_C=1.0e-9, controller.gamma_g=1.0e-9, controller.gamma_h=1.0e-9]
       why: "adaptation off: D^12 = D^21 = 0 throughout (the reading under which fig5_D_within_axes passed trivially)"
-    - id: reduced_reference_model
-      overrides: [controller.reference_model=reduced]
-      why: "the first delivery's reading of (7) without the tau_d', tau_d'' terms"
+    - id: estimated_rates
+      overrides: [controller.derivative_source=estimated, controller.gamma_g=500.0]
+      why: "the first reading of the rates (D^ inverted in eq. 3), gamma_g 500: D^ barely moves"
   note: "new (issue 18: 'pair the axis claims with D^ adapts'). Only the estimates can fill the negative parts of these two panels: both minima below zero, the larger of the two minima between the D21 axis' lower end (-0.05) and a tenth of it (-0.005, the order of magnitude). Ours: D^12 reaches only -0.0033, D^21 -0.053. It fails only on the run of record: the printed K_d = 0.1, the reduced model, omega_r 300, gamma_g 300, gamma_h 10, zero weights, sigma 1e-2 and exact rates each make it pass (NOTES.md, 'Controls, kinds and assumptions')"
 
 # --- figs. 6-8 -------------------------------------------------------------------------------------------
@@ -130,15 +124,16 @@
     - id: no_h_adaptation
       overrides: [controller.gamma_h=1.0e-9]
       why: "the h approximation off (h^ = 0: the control (16) without h^)"
-    - id: reduced_reference_model
-      overrides: [controller.reference_model=reduced]
-      why: "the first delivery's reading of (7) without the tau_d', tau_d'' terms"
+    - id: off_under_estimated_rates
+      overrides: [controller.gamma_h=1.0e-9, controller.derivative_source=estimated, controller.gamma_g=500.0]
+      why: "h^ off under the first reading of the rates"
   note: "new (issue 18). Fig. 8 is lost in the scan but for its caption; a figure of the estimate against the real h on one axis is read as h^ of the size of h to an order of magnitude: RMS(h^)/RMS(h) over the 10 s run in [0.1, 10]. With gamma_h = 1e-4 (assumption gamma_h) |h^| <= 0.02 N m while h spans -37..+16 N m: the h approximation is effectively off"
 
 # --- sec. 3: the printed initial reference-model state --------------------------------------------------
 - id: tau_r0_magnitude
   figure: fig4
   experiments: [tau_r0_printed_gains]
+  kind: check
   statement: "tau_r(0) = [-0.39, 0.72], equal to tau_d(0): the sizes of both entries"
   metric: initial_vector_error
   args: {experiment: tau_r0_printed_gains, signals: [tau_r1, tau_r2], target: [-0.39, 0.72], magnitude: true}
@@ -146,14 +141,7 @@
   unit: N m
   tolerance: {abs: 0.0075}
   source: sec. 3
-  controls:
-    - id: run_of_record_kd
-      overrides: ["controller.K_d=[5.0,5.0]"]
-      why: "our run of record's K_d = diag(5, 5) instead of the printed 0.1"
-    - id: run_of_record_weights
-      overrides: ["controller.D0=[0.5,0.1]"]
-      why: "our run of record's initial D^ = diag(0.5, 0.1) instead of zero weights"
-  note: "replaces tau_r0_first (it read the K_d = 5 run and one entry, so it had to fail). On the printed gains with zero weights tau_d(0) = -K_d s(0), both entries; max_i ||tau_r_i(0)| - |printed_i||. Tolerance: the printed two decimals (0.005) plus K_d Lambda times the rounding of q2(0) = 1.94 (0.0025). It depends on the unprinted start of the circle (assumption circle_start): phase 0 gives [0.339, -0.666], phase 0.228 rad [0.383, -0.727]"
+  note: "check (issue 18, second pass): the start phase of the circle (assumption circle_start, 0.228 rad) is fitted to these two sizes (one parameter for two numbers: the residual 0.0071 N m is what the fit leaves). Printed K_d, zero initial weights: tau_d(0) = -K_d s(0), both entries; max_i ||tau_r_i(0)| - |printed_i||. Tolerance: the printed two decimals (0.005) plus K_d Lambda times the rounding of q2(0) = 1.94 (0.0025). Phase 0 (the first delivery) gives [0.339, -0.666]: 0.054 off; the run of record's K_d = 5 would give 32.6, its D^(0) = diag(0.5, 0.1) 0.56"
 - id: tau_r0_signed
   figure: fig4
   experiments: [tau_r0_printed_gains]
@@ -223,4 +211,4 @@
   unit: m
   tolerance: {abs: 0.01}
   source: sec. 2.A
-  note: "check of our implementation: with the true D, C, g, h the loop is D s' + C s + K_d s = 0 by construction (sec. 2.A has no simulation of its own); K_d = 5 as the FAT run. With the printed 0.1 the error is still 0.12 m at 10 s (known_paper_gains: D/K_d = 1.2-8 s)"
+  note: "check of our implementation: with the true D, C, g, h the loop is D s' + C s + K_d s = 0 by construction (sec. 2.A has no simulation of its own); K_d = 5 (the first delivery's FAT gain). With the printed 0.1 the error is still 0.12 m at 10 s (known_paper_gains: D/K_d = 1.2-8 s)"

@@ -6,7 +6,7 @@ from typing import Mapping, Sequence
 
 import numpy as np
 
-from repro.metrics import Experiment, Signals, metric, need
+from repro.metrics import Experiment, Experiments, Signals, metric, need
 from repro.metrics.common import norm_of, signal_range_fraction_inside, window
 from repro.results import Result
 
@@ -93,3 +93,19 @@ def rms_ratio(results: Mapping[str, Result], experiment: Experiment, estimates: 
     num = sum(np.mean(res.data[a].to_numpy()[mask] ** 2) for a in estimates)
     den = sum(np.mean(res.data[b].to_numpy()[mask] ** 2) for b in truths)
     return float(np.sqrt(num / den))
+
+
+@metric("late_error_ratio_to_best")
+def late_error_ratio_to_best(results: Mapping[str, Result], experiments: Experiments, signals: Signals,
+                             t_min: float | None = None, t_max: float | None = None) -> float:
+    """max ||signals|| in the window of the first experiment over the smallest such value of the others
+    (the K_d sweep: the printed K_d = 0.1, below the chapter's K_d > I/4, against the best K_d above it).
+    A run without samples in the window (diverged before it) raises, as ``window`` does."""
+    if len(experiments) < 2:
+        raise ValueError("late_error_ratio_to_best needs the experiment to judge and at least one other")
+
+    def peak(name: str) -> float:
+        res = need(results, name)
+        return float(np.max(norm_of(res, signals)[window(res, t_min, t_max)]))
+    first, others = peak(experiments[0]), [peak(e) for e in experiments[1:]]
+    return first / min(others)

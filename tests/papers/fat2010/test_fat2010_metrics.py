@@ -73,3 +73,16 @@ def test_rms_ratio(results):
     assert rms_ratio(res, "run", ["zero"], ["a"]) == 0.0
     assert rms_ratio(res, "run", ["b", "half"], ["b", "a"], t_min=2.0) == pytest.approx(np.sqrt(
         (4.0 + np.mean((0.5 * data["a"][data["t"] >= 2.0]) ** 2)) / (4.0 + np.mean(data["a"][data["t"] >= 2.0] ** 2))))
+
+
+def test_late_error_ratio_to_best():
+    from repro.papers.fat2010.metrics import late_error_ratio_to_best
+    t = np.linspace(0.0, 10.0, 101)
+    runs = {name: Result(name, pd.DataFrame({"t": t, "e_x": level + 0.0 * t, "e_y": 0.0 * t}))
+            for name, level in (("kd0.1", 0.03), ("kd1", 0.01), ("kd5", 0.02))}
+    assert late_error_ratio_to_best(runs, ["kd0.1", "kd1", "kd5"], ["e_x", "e_y"], t_min=8.0) == pytest.approx(3.0)
+    short = {**runs, "kd0.1": Result("kd0.1", pd.DataFrame({"t": t[:50], "e_x": t[:50], "e_y": t[:50]}))}
+    with pytest.raises(ValueError, match="no samples"):
+        late_error_ratio_to_best(short, ["kd0.1", "kd1"], ["e_x", "e_y"], t_min=8.0)
+    with pytest.raises(ValueError):
+        late_error_ratio_to_best(runs, ["kd0.1"], ["e_x"])
