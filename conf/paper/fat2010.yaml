@@ -196,8 +196,9 @@ paper:
       description: >-
         the first instant of the FAT controller as sec. 3 prints it (K_d = diag(0.1, 0.1), zero initial
         weights), for tau_r(0) = tau_d(0) = -K_d s(0), the rates by the differentiator (zero weights are
-        realisable with it), 0.05 s
-      overrides: [integrator=rk45, integrator.hold=false, "controller.D0=[0.0,0.0]", sim.duration=0.05]
+        realisable with it), 0.01 s: only the first instant is read (with zero weights and gamma_g = 2000 the
+        loop leaves the state bound at t = 0.042 s, NOTES.md sec. 6a)
+      overrides: [integrator=rk45, integrator.hold=false, "controller.D0=[0.0,0.0]", sim.duration=0.01]
 
   figures:
     fig2:
