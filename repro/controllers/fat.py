@@ -34,7 +34,8 @@ with ``b = B_p^T P e_m`` (the output ``C_m e_m`` of (19) with ``C_m = B_p^T P``,
 Controller state z = [tau_r (2), tau_r' (2), W_D (2x2xb), W_C (2x2xb), W_g (2xb), W_h (2xb)],
 b = n_terms, so n_z = 4 + 12 n_terms. With ``derivative_source="estimated"`` or ``"plant"`` the full
 reference model needs no further state: tau_d' and tau_d'' are functions of (t, q, q', tau, tau', W) (the
-weights' rates are the update law); ``"differentiator"`` appends its state y (3x2), n_z = 10 + 12 n_terms.
+weights' rates are the update law); ``"differentiator"`` appends its scaled state eta (3x2),
+n_z = 10 + 12 n_terms.
 """
 
 from __future__ import annotations
@@ -171,7 +172,7 @@ class FATAdaptive(ContinuousLaw):
 
     def unpack(self, z: np.ndarray) -> dict[str, np.ndarray]:
         """Views of z: tau_r, tau_r', W_D (2,2,b), W_C (2,2,b), W_g (2,b), W_h (2,b) and, with the
-        differentiator, its state y (3, 2): rows estimate tau_d, tau_d', tau_d''."""
+        differentiator, its scaled state eta (3, 2): rows estimate tau_d, tau_d'/w_f, tau_d''/w_f^2."""
         b = int(self.n_terms)
         z = np.asarray(z, dtype=float)
         o = 4
@@ -181,7 +182,7 @@ class FATAdaptive(ContinuousLaw):
         Wh = z[o + 10 * b:o + 12 * b].reshape(2, b)
         out = {"x_m": z[:4], "D": WD, "C": WC, "g": Wg, "h": Wh}
         if self._uses_differentiator:
-            out["y"] = z[o + 12 * b:o + 12 * b + 6].reshape(3, 2)
+            out["eta"] = z[o + 12 * b:o + 12 * b + 6].reshape(3, 2)
         return out
 
     def basis(self, t: float) -> np.ndarray:
@@ -219,8 +220,9 @@ class FATAdaptive(ContinuousLaw):
         tau_dd = tau_d
         dy = np.zeros(6 if self._uses_differentiator else 0)
         if self._uses_differentiator:
-            td1, td2 = W["y"][1], W["y"][2]
-            dy = self._differentiator_rate(W["y"], tau_d).ravel()
+            wf = float(self.differentiator_bandwidth)
+            td1, td2 = wf * W["eta"][1], wf * wf * W["eta"][2]
+            dy = self._differentiator_rate(W["eta"], tau_d).ravel()
         elif self.reference_model == "full":
             td1, td2 = self._tau_d_rates(t, q, qd, W, zz, er, tau, taud)
         if self.reference_model == "full":  # tau_dd = tau_d + K_r^-1 (B_r tau_d' + J_r tau_d''), J_r = I
@@ -241,17 +243,20 @@ class FATAdaptive(ContinuousLaw):
         return {"u": u, "z_dot": z_dot, "tau_d": tau_d, "tau_dd": tau_dd, "tau": tau, "e_m": e_m, "est": est,
                 "er": er}
 
-    def _differentiator_rate(self, y: np.ndarray, tau_d: np.ndarray) -> np.ndarray:
+    def _differentiator_rate(self, eta: np.ndarray, tau_d: np.ndarray) -> np.ndarray:
         """Third-order linear differentiator of tau_d (NOTES.md sec. 2b): with r = tau_d - y_0,
 
             y_0' = y_1 + 3 w_f r,   y_1' = y_2 + 3 w_f^2 r,   y_2' = w_f^3 r,
 
         error polynomial (p + w_f)^3; y_1 = w_f^2 (3 p + w_f)/(p + w_f)^3 tau_d' (no first-order lag),
-        y_2 = w_f^3/(p + w_f)^3 tau_d'' (lag 3/w_f). tau_d is a function of the measured q, q' and the
-        weights, so the source is realisable; it adds no algebraic loop (u reads y, not y')."""
+        y_2 = w_f^3/(p + w_f)^3 tau_d'' (lag 3/w_f). Integrated in the scaled coordinates
+        eta_i = y_i / w_f^i (all in N m; the peaking of y_2 after the start, ~1e6 N m/s^2, would otherwise
+        trip the simulation's state bound): eta_0' = w_f (eta_1 + 3 r), eta_1' = w_f (eta_2 + 3 r),
+        eta_2' = w_f r. tau_d is a function of the measured q, q' and the weights, so the source is
+        realisable; it adds no algebraic loop (u reads eta, not eta')."""
         w = float(self.differentiator_bandwidth)
-        r = tau_d - y[0]
-        return np.stack([y[1] + 3.0 * w * r, y[2] + 3.0 * w * w * r, w**3 * r])
+        r = tau_d - eta[0]
+        return w * np.stack([eta[1] + 3.0 * r, eta[2] + 3.0 * r, r])
 
     def _link_accel_jerk(self, t: float, q: np.ndarray, qd: np.ndarray, tau: np.ndarray, taud: np.ndarray,
                          est: dict, est_rate: dict) -> tuple[np.ndarray, np.ndarray]:
@@ -350,7 +355,7 @@ class FATAdaptive(ContinuousLaw):
         out = self._solve(t0, np.asarray(q0, float), np.asarray(qd0, float), z)
         z[:2] = out["tau_d"]
         if self._uses_differentiator:  # y_0(t0) = tau_d(t0), rate estimates 0 (as tau_r'(t0) = 0)
-            W["y"][0] = out["tau_d"]
+            W["eta"][0] = out["tau_d"]
         return z
 
     def evaluate(self, t: float, q: np.ndarray, qd: np.ndarray, z: np.ndarray) -> ControlOutput:

@@ -159,12 +159,14 @@ def test_printed_kd_runs_with_the_full_model_and_not_with_the_reduced_one():
 
 
 def _differentiate(ctrl, f, t_end):
-    """Integrate the differentiator's own equations on a given signal f(t) (returns y at t_end)."""
+    """Integrate the differentiator's own equations on a given signal f(t); returns y = [y_0, y_1, y_2]
+    = [eta_0, w_f eta_1, w_f^2 eta_2] at t_end."""
     from scipy.integrate import solve_ivp
     sol = solve_ivp(lambda t, y: ctrl._differentiator_rate(y.reshape(3, 2), f(t)[0]).ravel(), (0.0, t_end),
                     np.zeros(6), method="LSODA", rtol=1e-10, atol=1e-12)
     assert sol.success
-    return sol.y[:, -1].reshape(3, 2)
+    w = ctrl.differentiator_bandwidth
+    return sol.y[:, -1].reshape(3, 2) * np.array([[1.0], [w], [w * w]])
 
 
 def test_differentiator_is_exact_on_a_quadratic_in_steady_state():
@@ -200,7 +202,7 @@ def test_differentiator_state_is_appended_and_starts_at_tau_d():
     ctrl = FATAdaptive(MODEL, CIRCLE, n_terms=5, K_d=(0.1, 0.1), D0=(0.0, 0.0), derivative_source="differentiator")
     assert ctrl.n_z == 10 + 12 * 5
     z = ctrl.initial_state(0.0, np.array([-0.184, 1.94, -0.184, 1.94]), np.zeros(4))
-    y = ctrl.unpack(z)["y"]
+    y = ctrl.unpack(z)["eta"]
     np.testing.assert_allclose(y[0], z[:2], rtol=0, atol=0)  # y_0(0) = tau_d(0) = tau_r(0)
     np.testing.assert_allclose(y[1:], 0.0, atol=0)
     out = ctrl.evaluate(0.0, np.array([-0.184, 1.94, -0.184, 1.94]), np.zeros(4), z)
