@@ -76,7 +76,7 @@
     - id: estimated_rates
       overrides: [controller.derivative_source=estimated, controller.gamma_g=500.0]
       why: "the first reading of the rates (D^ inverted in eq. 3), gamma_g 500"
-  note: "one claim for the four panels (they measured one thing: fig5_D11/D12/D21/D22_within_axis before): the smallest over the four elements of the fraction of samples inside the printed axis; 0.95 allows the first-second transient. Per element: D^11, D^12 1.0, D^21 0.999 (dips to -0.053), D^22 0.48 (swings over [0.069, 0.246] in the first seconds). The D0 and gamma_D alternatives do not rescue it; another start of the circle does (assumption circle_start, nearest_to_start: 1.0)"
+  note: "one claim for the four panels (they measured one thing: fig5_D11/D12/D21/D22_within_axis before): the smallest over the four elements of the fraction of samples inside the printed axis; 0.95 allows the first-second transient. Run of record (printed K_d, issue 18 second pass): 0.24, D^22 swings over [0.060, 0.469] in the first 6 s (D^21 dips to -0.096). First pass (K_d = 5): 0.48. It passes when D^ is frozen (control no_adaptation): the axes alone do not show adaptation, hence fig5_D_offdiag_dips_below_zero"
 - id: fig5_D_offdiag_dips_below_zero
   figure: fig5
   experiments: [adaptive]
@@ -94,7 +94,7 @@
     - id: estimated_rates
       overrides: [controller.derivative_source=estimated, controller.gamma_g=500.0]
       why: "the first reading of the rates (D^ inverted in eq. 3), gamma_g 500: D^ barely moves"
-  note: "new (issue 18: 'pair the axis claims with D^ adapts'). Only the estimates can fill the negative parts of these two panels: both minima below zero, the larger of the two minima between the D21 axis' lower end (-0.05) and a tenth of it (-0.005, the order of magnitude). Ours: D^12 reaches only -0.0033, D^21 -0.053. It fails only on the run of record: the printed K_d = 0.1, the reduced model, omega_r 300, gamma_g 300, gamma_h 10, zero weights, sigma 1e-2 and exact rates each make it pass (NOTES.md, 'Controls, kinds and assumptions')"
+  note: "new (issue 18: 'pair the axis claims with D^ adapts'). Only the estimates can fill the negative parts of these two panels: both minima below zero, the larger of the two minima between the D21 axis' lower end (-0.05) and a tenth of it (-0.005, the order of magnitude). Printed-gain run of record (second pass): -0.084 (D^12 to -0.084, D^21 to -0.096, below the D21 axis): fails from below, where the first pass's K_d = 5 run failed from above (-0.0033)"
 
 # --- figs. 6-8 -------------------------------------------------------------------------------------------
 - id: estimates_bounded
@@ -109,7 +109,7 @@
   unit: "mixed (kg m^2, kg m^2/s, N m)"
   tolerance: {range: [0.0, 100.0]}
   source: sec. 3, figs. 5-8
-  note: "check (numerics: the run finished with finite estimates): the axes of figs. 6-8 are lost in the scan, so no printed size bounds C^, g^, h^; the D^ axes are fig5_D_within_axes. Largest |estimate| 23.7 (g^2 in the first second)"
+  note: "check (numerics: the run finished with finite estimates): the axes of figs. 6-8 are lost in the scan, so no printed size bounds C^, g^, h^; the D^ axes are fig5_D_within_axes. Largest |estimate| 68.4 (g^2 in the first second, gamma_g = 2000; 23.7 in the first delivery's K_d = 5 run)"
 - id: fig8_h_approximated
   figure: fig8
   experiments: [adaptive]
@@ -127,7 +127,7 @@
     - id: off_under_estimated_rates
       overrides: [controller.gamma_h=1.0e-9, controller.derivative_source=estimated, controller.gamma_g=500.0]
       why: "h^ off under the first reading of the rates"
-  note: "new (issue 18). Fig. 8 is lost in the scan but for its caption; a figure of the estimate against the real h on one axis is read as h^ of the size of h to an order of magnitude: RMS(h^)/RMS(h) over the 10 s run in [0.1, 10]. With gamma_h = 1e-4 (assumption gamma_h) |h^| <= 0.02 N m while h spans -37..+16 N m: the h approximation is effectively off"
+  note: "new (issue 18). Fig. 8 is lost in the scan but for its caption; a figure of the estimate against the real h on one axis is read as h^ of the size of h to an order of magnitude: RMS(h^)/RMS(h) over the 10 s run in [0.1, 10]. With gamma_h = 1e-4 (assumption gamma_h) |h^| <= 0.015 N m while h spans -57..+26 N m on the printed-gain run of record: the h approximation is effectively off, and fig. 8 is reported as not reproduced"
 
 # --- sec. 3: the printed initial reference-model state --------------------------------------------------
 - id: tau_r0_magnitude
