@@ -152,18 +152,18 @@ paper:
       labels: {aux16_case1: aux16 CASE 1, aux16_case2: aux16 CASE 2, aux16N_case1: aux16N CASE 1,
                aux16N_case2: aux16N CASE 2}
       panels:
-        - {experiments: [aux16_case1, aux16_case2], title: "(a) aux16 (N = N_p = 2); paper scale 1e-6"}
-        - {experiments: [aux16N_case1, aux16N_case2], title: "(b) aux16N (N = 3, N_p = 5); paper scale 1e-10"}
-      title: "Fig. 6: kinematic-constraint violation ||A^T(q) q'||_inf"
+        - {experiments: [aux16_case1, aux16_case2], paper_scale: 1.0e-6, title: "(a) aux16 (N = N_p = 2)"}
+        - {experiments: [aux16N_case1, aux16N_case2], paper_scale: 1.0e-10, title: "(b) aux16N (N = 3, N_p = 5)"}
+      title: "Fig. 6: ||A^T(q) q'||_inf, physical rate mismatch (solid) and the printed A(q) in floating point (dashed)"
     fig3:
       kind: stick_figures
       experiments: [aux02_case2]
-      times: [0.0, 0.4, 0.8, 1.2, 1.6, 2.0]
-      title: "Fig. 3: aux02, CASE 2 (stick figures; the paper's CoppeliaSim snapshots)"
+      times_ms: [0.05, 175.5, 462.3, 586.7, 899.6, 1128.2]  # printed "s", read as ms (inside the 0-2 s run)
+      title: "Fig. 3: aux02, CASE 2 (stick figures at the paper's snapshot times)"
     fig4:
       kind: stick_figures
       experiments: [aux16N_case1]
-      times: [0.0, 0.4, 0.8, 1.2, 1.6, 2.0]
+      times_ms: [0.05, 45.9, 154.9, 396.2, 1593.29, 1716.0]  # printed "s" ("716s" read 1716), as ms
       title: "Fig. 4: aux16N (N = 3, N_p = 5), CASE 1 (stick figures)"
     polya:
       experiments: [polya]

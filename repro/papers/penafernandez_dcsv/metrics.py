@@ -56,7 +56,10 @@ def _stored_precision(x: "np.ndarray") -> "np.ndarray":
     return np.vectorize(lambda v: float(f"{v:.10g}"))(np.asarray(x, dtype=float))
 
 
-def _printed_violation_series(res: Result) -> "np.ndarray":
+def printed_violation_series(res: Result) -> "np.ndarray":
+    """Per sample of a run, ||A^T(q) q'||_inf with the printed A(q) evaluated literally
+    (:func:`printed_constraint_violation`) on the states as stored (10 digits); NaN where J_b is
+    singular to working precision. Read by the metrics below and by fig. 6."""
     import numpy as np
 
     from repro.models.ur5_flexible import UR5Flexible
@@ -78,7 +81,7 @@ def printed_violation_max(results: Mapping[str, Result], experiment: Experiment)
     precision (cond(J_b) >= 1/eps: the start q = 0 and the next sample) are left out."""
     import numpy as np
 
-    v = _printed_violation_series(need(results, experiment))
+    v = printed_violation_series(need(results, experiment))
     v = v[np.isfinite(v)]
     if v.size == 0:
         raise ValueError(f"{experiment!r}: J_b singular at every sample")
