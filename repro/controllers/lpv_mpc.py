@@ -48,7 +48,8 @@ import numpy as np
 
 from repro.analysis.lpv import barycentric, discretize, scheduling_bounds
 from repro.analysis.polya import implied_rows, multinomial, polya_cvxpy_constraints, polya_transform
-from repro.controllers.aux02 import auxiliary_law, check_gains, inner_loop, pose, task_state
+from repro.controllers.aux02 import (auxiliary_law, body_jacobian, check_gains, dls_inverse, inner_loop, pose,
+                                     task_state)
 from repro.controllers.base import ContinuousLaw, ControlOutput
 
 Exponent = tuple[int, ...]
@@ -80,17 +81,35 @@ def stage_exponents(n_vertices: int, horizon: int) -> list[list[Exponent]]:
 def predicted_coefficients(A: Sequence[np.ndarray], B: Sequence[np.ndarray], e: Sequence[np.ndarray],
                            A0: np.ndarray, B0: np.ndarray, e0: np.ndarray, z0: np.ndarray,
                            horizon: int) -> list[dict[Exponent, tuple[np.ndarray, np.ndarray]]]:
+    """Coefficient maps of z_j(theta) = sum_alpha theta^alpha (Phi_alpha x + phi_alpha), j = 1..N, with
+    the same vertex models at every step (:func:`predicted_coefficients_varying` with them repeated)."""
+    steps = max(horizon - 1, 0)
+    return predicted_coefficients_varying([list(A)] * steps, [list(B)] * steps, [list(e)] * steps,
+                                          A0, B0, e0, z0, horizon, len(A))
+
+
+def predicted_coefficients_varying(A: Sequence[Sequence[np.ndarray]], B: Sequence[Sequence[np.ndarray]],
+                                   e: Sequence[Sequence[np.ndarray]], A0: np.ndarray, B0: np.ndarray,
+                                   e0: np.ndarray, z0: np.ndarray, horizon: int, n_vertices: int
+                                   ) -> list[dict[Exponent, tuple[np.ndarray, np.ndarray]]]:
     """Coefficient maps of z_j(theta) = sum_alpha theta^alpha (Phi_alpha x + phi_alpha), j = 1..N.
 
-    ``x = [v_0, v_1^[1], ..., v_1^[n], ..., v_{N-1}^[n]]``; vertex matrices ``A[i], B[i], e[i]``; the
-    first step uses the known ``A0, B0, e0``.
+    ``x = [v_0, v_1^[1], ..., v_1^[n], ..., v_{N-1}^[n]]``; ``A[j - 1][i], B[j - 1][i], e[j - 1][i]``
+    the vertex matrices of the step z_j -> z_{j+1} (j = 1..N-1: the vertices may move along the
+    horizon, the barycentric coordinates theta being common to the steps); the first step uses the known
+    ``A0, B0, e0``.
     """
-    nv, n_z, n_v = len(A), A0.shape[0], B0.shape[1]
+    if len(A) != horizon - 1 or len(B) != horizon - 1 or len(e) != horizon - 1:
+        raise ValueError(f"need vertex models for {horizon - 1} steps, got {len(A)}, {len(B)}, {len(e)}")
+    n_z, n_v, nv = A0.shape[0], B0.shape[1], n_vertices
     n_x = n_v * (1 + (horizon - 1) * nv)
     Phi = np.zeros((n_z, n_x))
     Phi[:, :n_v] = B0
     stages = [{(0,) * nv: (Phi, A0 @ z0 + e0)}]
     for j in range(1, horizon):
+        Aj, Bj, ej = A[j - 1], B[j - 1], e[j - 1]
+        if not len(Aj) == len(Bj) == len(ej) == nv:
+            raise ValueError(f"step {j}: {nv} vertices expected")
         nxt: dict[Exponent, list[np.ndarray]] = {}
 
         def acc(key: Exponent, F: np.ndarray | None, f: np.ndarray | None) -> None:
@@ -102,13 +121,13 @@ def predicted_coefficients(A: Sequence[np.ndarray], B: Sequence[np.ndarray], e: 
 
         for a, (F, f) in stages[-1].items():
             for i in range(nv):
-                acc(_add(a, _unit(nv, i)), A[i] @ F, A[i] @ f)
+                acc(_add(a, _unit(nv, i)), Aj[i] @ F, Aj[i] @ f)
         for i in range(nv):
-            acc(_unit(nv, i), None, e[i])
+            acc(_unit(nv, i), None, ej[i])
             for k in range(nv):
                 col = n_v * (1 + (j - 1) * nv + k)
                 G = np.zeros((n_z, n_x))
-                G[:, col:col + n_v] = B[i]
+                G[:, col:col + n_v] = Bj[i]
                 acc(_add(_unit(nv, i), _unit(nv, k)), G, None)
         stages.append({key: (v[0], v[1]) for key, v in nxt.items()})
     return stages
@@ -232,8 +251,16 @@ class PolyaLPVMPC:
 
     def set_parameters(self, A: Sequence[np.ndarray], B: Sequence[np.ndarray], e: Sequence[np.ndarray],
                        A0: np.ndarray, B0: np.ndarray, e0: np.ndarray, z0: np.ndarray) -> None:
-        """Load one step's vertex models, current model and state into the Parameters."""
-        coeffs = predicted_coefficients(A, B, e, A0, B0, e0, z0, self.N)
+        """Load one step's vertex models (the same over the horizon), current model and state."""
+        steps = self.N - 1
+        self.set_step_parameters([list(A)] * steps, [list(B)] * steps, [list(e)] * steps, A0, B0, e0, z0)
+
+    def set_step_parameters(self, A: Sequence[Sequence[np.ndarray]], B: Sequence[Sequence[np.ndarray]],
+                            e: Sequence[Sequence[np.ndarray]], A0: np.ndarray, B0: np.ndarray,
+                            e0: np.ndarray, z0: np.ndarray) -> None:
+        """Load vertex models per prediction step (``A[j - 1][i]``: step z_j -> z_{j+1}, vertex i), the
+        current model and the state into the Parameters."""
+        coeffs = predicted_coefficients_varying(A, B, e, A0, B0, e0, z0, self.N, self.nv)
         for j, stage in enumerate(coeffs):
             exps, T, n = self.exponents[j], self.polya_rows[j], self.columns[j]
             F = np.stack([stage[a][0][:, :n] for a in exps])  # (exponent, entry of z, column)
@@ -300,14 +327,79 @@ def ur5_error_model(K: float, C: float, J_m: float, K_p: float, K_d: float, rho:
     return A, B, e
 
 
+def scheduled_terms(model: Any, q: np.ndarray, damping: float) -> tuple[float, np.ndarray, np.ndarray]:
+    """The configuration-dependent terms of :func:`ur5_error_model` at q: rho = (M_L^-1)_11
+    [1/(kg m^2)], g = linear rows of J_b M_L^-1 e_1, b = first three entries of e_1^T M_L S_b."""
+    q = np.asarray(q, float)
+    J_b = body_jacobian(model, q)
+    M_L = model.mass_matrix(q)[:6, :6]
+    Minv = np.linalg.inv(M_L)
+    S_b = dls_inverse(J_b, damping)
+    return float(Minv[0, 0]), (J_b @ Minv[:, 0])[:3], (M_L @ S_b)[0, :3]
+
+
 def link_inverse_inertia(model: Any, q: np.ndarray) -> float:
     """Scheduling parameter rho(q) = (M_L(q)^-1)_11 [1/(kg m^2)] (link part of M)."""
     return float(np.linalg.inv(model.mass_matrix(q)[:6, :6])[0, 0])
 
 
+def reference_configurations(model: Any, trajectory: Any, R_d: np.ndarray, q_start: np.ndarray,
+                             times: Sequence[float], damping: float, step: float = 0.005,
+                             gain: float = 50.0) -> np.ndarray:
+    """Joint configurations (len(times), 7) that put the end effector on the reference at ``times``
+    (closed-loop resolved rates from ``q_start``: ``q' = S_b (Ad(X_e) u + gain xi)``, S_b the damped
+    inverse of J_b, integrated by Euler at ``step`` [s]; theta1 = q1). The configurations along which the
+    task simplex's vertex models are built."""
+    q = np.concatenate([np.asarray(q_start, float), [float(q_start[0])]])
+    out, t, zero = [], 0.0, np.zeros(7)
+    for target in sorted(float(x) for x in times):
+        while t < target - 1e-12:
+            h = min(step, target - t)
+            s = task_state(model, trajectory, R_d, t, q, zero)
+            rate = dls_inverse(s.J_b, damping) @ (s.Ad_u + gain * s.xi)
+            q = q + h * np.concatenate([rate, [rate[0]]])
+            t += h
+        out.append(q.copy())
+    return np.array(out)
+
+
+def simplex_edge(t: float, node_times: Sequence[float]) -> tuple[int, int]:
+    """The edge (m, m + 1) of the task simplex whose nodes bracket time t (clipped to the first and
+    last edges): where the barycentric coordinates of t (hat functions on the nodes) can be non-zero."""
+    nodes = np.asarray(node_times, float)
+    m = int(np.clip(np.searchsorted(nodes, t, side="right") - 1, 0, len(nodes) - 2))
+    return m, m + 1
+
+
+def simplex_coordinates(t: float, node_times: Sequence[float]) -> np.ndarray:
+    """Barycentric coordinates of time t on the task simplex (one per node): hat functions, non-negative,
+    summing to 1, at most two non-zero (t clipped to the nodes' range)."""
+    nodes = np.asarray(node_times, float)
+    m, k = simplex_edge(t, nodes)
+    lam = float(np.clip((t - nodes[m]) / (nodes[k] - nodes[m]), 0.0, 1.0))
+    theta = np.zeros(len(nodes))
+    theta[m], theta[k] = 1.0 - lam, lam
+    return theta
+
+
 @dataclass(frozen=True)
 class LPVMPC(ContinuousLaw):
     """Sampled controller: law (1) with eta = eta_aux (2) + v_0 of :class:`PolyaLPVMPC` (aux16, aux16N).
+
+    Polytope of the prediction model (``polytope``); the first step always uses the measured model:
+
+    * ``task_simplex`` (default): the paper's simplex of ``n_nodes`` = n_theta = 6 vertices. Vertex i is
+      the error model :func:`ur5_error_model` with the scheduled terms (rho, g, b) at the configuration
+      q_ref(t_i) that puts the end effector on the reference at the node time t_i = i T / 5
+      (:func:`reference_configurations`); the barycentric coordinates of an instant are hat functions of
+      time on the nodes (:func:`simplex_coordinates`). theta varies along the horizon: the step
+      z_j -> z_{j+1} (time t + j T_s) is taken on the simplex edge whose nodes bracket t + j T_s
+      (predicted from the reference's time law), the position on that edge unknown (Polya's
+      worst case over it), the same over the horizon. tau_L1 is measured and held.
+    * ``task_nominal`` (a control): the same, with theta at its predicted point (both vertices of each
+      step at the hat-function interpolation at t + j T_s): no uncertainty left for Polya to act on.
+    * ``rho_frozen`` (the first pass): two vertices rho in [rho_min, rho_max] (bounds along the joint
+      segment q_start -> q_end, widened by ``rho_margin``), g, b measured and frozen over the horizon.
 
     The per-step solve statistics are kept in ``log`` (sample time -> stats) for the experiment.
     """
@@ -332,7 +424,9 @@ class LPVMPC(ContinuousLaw):
     v_max: float = 1.0  # [m/s^2, rad/s^2] U
     dcsv_radii: tuple[float, float] = (5.0, 5.0)  # [N m] Omega: |K delta|/r_1 + |C delta'|/r_2 <= 1
     dcsv_weight: float = 100.0  # penalty of Omega's slack
-    rho_margin: float = 0.25  # widening of the scheduling bounds along the task
+    rho_margin: float = 0.25  # widening of the scheduling bounds along the task (rho_frozen)
+    polytope: str = "task_simplex"  # task_simplex | task_nominal | rho_frozen (class docstring)
+    n_nodes: int = 6  # vertices of the task simplex (n_theta = 6, as printed)
     cross_check: bool = False  # also solve each step's LP with HiGHS and log the relative difference
     n_z: int = field(default=0, init=False)
 
@@ -352,12 +446,24 @@ class LPVMPC(ContinuousLaw):
         samples = [np.concatenate([s * np.asarray(self.q_end) + (1 - s) * np.asarray(self.q_start), [0.0]])
                    for s in np.linspace(0.0, 1.0, 21)]
         lo, hi = scheduling_bounds(lambda q: link_inverse_inertia(self.model, q), samples, self.rho_margin)
+        if self.polytope not in ("task_simplex", "task_nominal", "rho_frozen"):
+            raise ValueError(f"controller.polytope must be task_simplex, task_nominal or rho_frozen, "
+                             f"got {self.polytope!r}")
+        if int(self.n_nodes) < 2:
+            raise ValueError(f"controller.n_nodes must be >= 2, got {self.n_nodes!r}")
+        R_d = pose(self.model, np.asarray(self.q_start, float))[0]
+        node_times = np.linspace(0.0, float(self.trajectory.duration), int(self.n_nodes))
+        nodes = [scheduled_terms(self.model, qn, self.damping)
+                 for qn in reference_configurations(self.model, self.trajectory, R_d,
+                                                    np.asarray(self.q_start, float), node_times, self.damping)]
+        object.__setattr__(self, "_node_times", node_times)
+        object.__setattr__(self, "_nodes", nodes)
         q = np.array([*self.q_xi, *self.q_zeta, *self.q_sigma])
         mpc = PolyaLPVMPC(8, 3, 2, int(self.horizon), int(self.polya_degree), q, [self.r] * 3,
                           self.terminal * q, self.v_max, (6, 7), tuple(self.dcsv_radii), self.dcsv_weight)
         object.__setattr__(self, "_rho_bounds", (lo, hi))
         object.__setattr__(self, "_mpc", mpc)
-        object.__setattr__(self, "_R_d", pose(self.model, np.asarray(self.q_start, float))[0])
+        object.__setattr__(self, "_R_d", R_d)
         object.__setattr__(self, "log", {})
 
     @property
@@ -394,20 +500,38 @@ class LPVMPC(ContinuousLaw):
         rho = float(Minv[0, 0])
         lo, hi = self.rho_bounds
         lam = barycentric(rho, lo, hi)
-        verts = [ur5_error_model(m.K, m.C, m.J_m, self.K_p, self.K_d, r_j, g, b, tau_link) for r_j in (lo, hi)]
-        disc = [discretize(A, B, e, self.sample_time, self.discretization) for A, B, e in verts]
-        A0, B0, e0 = discretize(*ur5_error_model(m.K, m.C, m.J_m, self.K_p, self.K_d, rho, g, b, tau_link),
-                                self.sample_time, self.discretization)
+
+        def model_at(r_j: float, g_j: np.ndarray, b_j: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+            return discretize(*ur5_error_model(m.K, m.C, m.J_m, self.K_p, self.K_d, r_j, g_j, b_j, tau_link),
+                              self.sample_time, self.discretization)
+
+        A0, B0, e0 = model_at(rho, g, b)
+        if self.polytope == "rho_frozen":
+            steps = [[model_at(r_j, g, b) for r_j in (lo, hi)]] * (int(self.horizon) - 1)
+        else:
+            steps = [self._task_vertices(t + j * self.sample_time, model_at) for j in range(1, int(self.horizon))]
         z0 = np.concatenate([s.xi[:3], (s.Ad_u - s.V_b)[:3], [m.K * (q[6] - q[0]), m.C * (qd[6] - qd[0])]])
-        return {"tau": tau, "dtau_dv": (M_r @ S_b)[:, :3], "rho": rho, "lambda": lam, "vertices": disc,
+        return {"tau": tau, "dtau_dv": (M_r @ S_b)[:, :3], "rho": rho, "lambda": lam, "steps": steps,
                 "current": (A0, B0, e0), "z0": z0}
+
+    def _task_vertices(self, t: float, model_at: Any) -> list[tuple[np.ndarray, np.ndarray, np.ndarray]]:
+        """The two vertex models of the prediction step at time t on the task simplex (class docstring)."""
+        nodes = self._nodes  # type: ignore[attr-defined]
+        if self.polytope == "task_nominal":
+            theta = simplex_coordinates(t, self._node_times)  # type: ignore[attr-defined]
+            point = model_at(*(sum(w * np.asarray(n[k], float) for w, n in zip(theta, nodes)) for k in range(3)))
+            return [point, point]
+        m, k = simplex_edge(t, self._node_times)  # type: ignore[attr-defined]
+        return [model_at(*nodes[m]), model_at(*nodes[k])]
 
     def evaluate(self, t: float, q: np.ndarray, qd: np.ndarray, z: np.ndarray) -> ControlOutput:
         """Solve the MPC at this sample and apply law (1) with eta + v_0."""
         start = time.perf_counter()
         d = self.step_data(t, q, qd)
-        A, B, e = zip(*d["vertices"])
-        self._mpc.set_parameters(A, B, e, *d["current"], d["z0"])  # type: ignore[attr-defined]
+        A = [[v[0] for v in step] for step in d["steps"]]
+        B = [[v[1] for v in step] for step in d["steps"]]
+        e = [[v[2] for v in step] for step in d["steps"]]
+        self._mpc.set_step_parameters(A, B, e, *d["current"], d["z0"])  # type: ignore[attr-defined]
         v0, stats = self._mpc.solve()  # type: ignore[attr-defined]
         tau = d["tau"] + d["dtau_dv"] @ v0  # law (1) is affine in eta
         stats.update({"rho": d["rho"], "lambda1": float(d["lambda"][0]),
@@ -425,5 +549,7 @@ class LPVMPC(ContinuousLaw):
         return {f"mpc_{k}": float(stats.get(k, np.nan)) for k in keys}
 
 
-__all__ = ["LPVMPC", "PolyaLPVMPC", "highs_optimum", "link_inverse_inertia", "predicted_coefficients", "stage_exponents",
+__all__ = ["LPVMPC", "PolyaLPVMPC", "highs_optimum", "link_inverse_inertia", "predicted_coefficients",
+           "predicted_coefficients_varying", "reference_configurations", "scheduled_terms", "simplex_coordinates",
+           "simplex_edge", "stage_exponents",
            "ur5_error_model"]
