@@ -66,13 +66,15 @@ def bench(horizon: int, polya_degree: int, t: np.ndarray, x: np.ndarray, n_rebui
     mpc = ctrl.problem
     for k in np.linspace(1, len(t) - 1, n_rebuild).astype(int):
         d = ctrl.step_data(float(t[k]), x[k, :n], x[k, n:])
-        A, B, e = zip(*d["vertices"])
+        A = [[v[0] for v in step] for step in d["steps"]]
+        B = [[v[1] for v in step] for step in d["steps"]]
+        e = [[v[2] for v in step] for step in d["steps"]]
         start = time.perf_counter()
         fresh = PolyaLPVMPC(mpc.n_z, mpc.n_v, mpc.nv, horizon, polya_degree,
                             np.array([*ctrl.q_xi, *ctrl.q_zeta, *ctrl.q_sigma]), [ctrl.r] * 3,
                             ctrl.terminal * np.array([*ctrl.q_xi, *ctrl.q_zeta, *ctrl.q_sigma]),
                             ctrl.v_max, (6, 7), tuple(ctrl.dcsv_radii), ctrl.dcsv_weight)
-        fresh.set_parameters(A, B, e, *d["current"], d["z0"])
+        fresh.set_step_parameters(A, B, e, *d["current"], d["z0"])
         fresh.solve()
         rebuild.append(time.perf_counter() - start)
     prob = mpc.problem

@@ -98,6 +98,22 @@ paper:
       alternatives:
         margin_0: [controller.rho_margin=0.0]
         margin_1: [controller.rho_margin=1.0]
+    scheduling_polytope:
+      text: >-
+        (7)-(9): A_i(theta) = sum_{j=1}^{n_theta} theta_j A_i^[j], n_theta = 6, theta measured online and its
+        future values barycentric coordinates of the simplex; the vertices A^[j] and the scheduling
+        functions are not printed
+      reading: >-
+        task simplex: 6 vertices = our error model at the configurations that put the end effector on the
+        reference at t = 0, 0.4, ..., 2 s; step j (time t + j T_s) robust over the simplex edge whose nodes
+        bracket t + j T_s (moving with the reference along the horizon), the position on it common to the steps
+      why: >-
+        criteria written before any run of it (NOTES.md, "The task simplex"): n_theta = 6 as printed,
+        vertices the arm passes through on this task, theta of future steps predicted from the reference's
+        time law, an LP no larger than the frozen form's (10 ms step), node times uniform (nothing tuned)
+      alternatives:
+        # the first pass's form: two vertices rho in [rho_min, rho_max], g and b measured and frozen
+        rho_frozen: [controller.polytope=rho_frozen]
     input_bound:
       text: "(9): v_k in a polytope U, bounds not printed"
       reading: "|v|_inf <= v_max = 1 m/s^2"

@@ -86,6 +86,9 @@
     - id: polya_off
       overrides: [controller.polya_degree=0]
       why: "the Polya relaxation off in both (N_p = 0): only the horizon differs"
+    - id: nominal_polytope
+      overrides: [controller.polytope=task_nominal]
+      why: "no polytope (theta at its predicted point, nothing uncertain): if the gain were the robust LPV part's, it would vanish"
 - id: aux16N_tracks_better_than_aux16_case1
   figure: fig5
   experiments: [aux16N_case1, aux16_case1]
@@ -101,6 +104,9 @@
     - id: same_horizon
       overrides: [controller.horizon=2]
       why: "only the Polya degree raised (N = 2 in both): the paper credits N_p along with N"
+    - id: nominal_polytope
+      overrides: [controller.polytope=task_nominal]
+      why: "no polytope (theta at its predicted point, nothing uncertain): if the gain were the robust LPV part's, it would vanish"
 - id: violation_drops_aux16_to_aux16N_case2
   figure: fig6
   experiments: [aux16_case2, aux16N_case2]

@@ -8,9 +8,12 @@ import pytest
 from numpy.testing import assert_allclose
 from scipy.optimize import linprog
 
-from repro.analysis.lpv import combine
+from repro.analysis.lpv import combine, discretize
 from repro.analysis.polya import polya_linear_constraints
-from repro.controllers.lpv_mpc import LPVMPC, PolyaLPVMPC, highs_optimum, predicted_coefficients
+from repro.controllers.aux02 import pose
+from repro.controllers.lpv_mpc import (LPVMPC, PolyaLPVMPC, highs_optimum, predicted_coefficients,
+                                      predicted_coefficients_varying, reference_configurations, scheduled_terms,
+                                      simplex_coordinates, simplex_edge, ur5_error_model)
 from repro.models.ur5_flexible import UR5Flexible
 from repro.trajectories.line_se3 import LineSE3
 
@@ -203,3 +206,91 @@ def test_every_step_of_a_closed_loop_agrees_with_highs() -> None:
     sol = RK4(dt=0.01).integrate(loop, loop.initial_state(0.0, *ctrl.desired_state(0.0)), 0.0, 0.1)
     assert sol.status == "ok" and len(ctrl.log) == 11
     assert max(s["highs_rel_diff"] for s in ctrl.log.values()) < 1e-6
+
+
+def test_predictions_with_vertices_moving_along_the_horizon_match_the_recursion() -> None:
+    """Per-step vertex models (the task simplex's edge moves with the reference): z_j(theta) against
+    the recursion z_{j+1} = A_j(theta) z_j + B_j(theta) v_j(theta) + e_j(theta), theta common."""
+    rng = np.random.default_rng(7)
+    N, n_v, n_z = 4, 2, 4
+    steps = [_random_lpv(rng, n_z, n_v)[:3] for _ in range(N - 1)]
+    A0, B0, e0, z0 = *_random_lpv(rng, n_z, n_v)[3:6], rng.normal(size=n_z)
+    coeffs = predicted_coefficients_varying([s_[0] for s_ in steps], [s_[1] for s_ in steps],
+                                            [s_[2] for s_ in steps], A0, B0, e0, z0, N, 2)
+    x = rng.normal(size=n_v * (1 + (N - 1) * 2))
+    for _ in range(5):
+        theta = rng.dirichlet(np.ones(2))
+        z = [A0 @ z0 + B0 @ x[:n_v] + e0]
+        for j in range(1, N):
+            A, B, e = (combine(theta, m) for m in steps[j - 1])
+            vj = sum(theta[i] * x[n_v * (1 + (j - 1) * 2 + i): n_v * (2 + (j - 1) * 2 + i)] for i in range(2))
+            z.append(A @ z[-1] + B @ vj + e)
+        for j in range(N):
+            poly = sum(np.prod(theta ** np.array(a)) * (F @ x + f) for a, (F, f) in coeffs[j].items())
+            assert_allclose(poly, z[j], rtol=1e-10, atol=1e-12)
+    # the same vertices at every step: the frozen form
+    frozen = predicted_coefficients(*steps[0], A0, B0, e0, z0, N)
+    again = predicted_coefficients_varying([steps[0][0]] * 3, [steps[0][1]] * 3, [steps[0][2]] * 3,
+                                           A0, B0, e0, z0, N, 2)
+    for a, b in zip(frozen, again):
+        for key in a:
+            assert_allclose(a[key][0], b[key][0])
+            assert_allclose(a[key][1], b[key][1])
+
+
+def test_simplex_coordinates_are_barycentric_hat_functions() -> None:
+    nodes = np.linspace(0.0, 2.0, 6)
+    for t in (-0.1, 0.0, 0.13, 0.4, 0.95, 1.99, 2.0, 2.5):
+        theta = simplex_coordinates(t, nodes)
+        assert theta.shape == (6,) and np.all(theta >= 0) and np.isclose(theta.sum(), 1.0)
+        assert np.count_nonzero(theta) <= 2
+        assert_allclose(theta @ nodes, np.clip(t, 0.0, 2.0), atol=1e-12)  # linear interpolation of t
+        m, k = simplex_edge(t, nodes)
+        assert k == m + 1 and set(np.flatnonzero(theta)) <= {m, k}
+    assert simplex_edge(0.95, nodes) == (2, 3) and simplex_edge(2.0, nodes) == (4, 5)
+    assert simplex_edge(-1.0, nodes) == (0, 1)
+
+
+def test_reference_configurations_put_the_end_effector_on_the_reference() -> None:
+    model, tr = UR5Flexible(), LineSE3()
+    R_d = pose(model, np.zeros(6))[0]
+    times = np.linspace(0.0, 2.0, 6)
+    qs = reference_configurations(model, tr, R_d, np.zeros(6), times, 0.05)
+    for t, q in zip(times, qs):
+        R, p = pose(model, q)
+        assert np.linalg.norm(p - tr(t)[0]) < 1.5e-3 and np.abs(R - R_d).max() < 1e-3
+        assert q[6] == q[0]
+
+
+def test_task_simplex_vertices_and_the_nominal_control() -> None:
+    """task_simplex: step j's vertices are the node models of the edge bracketing t + j T_s; task_nominal:
+    both at the predicted point, so no uncertainty is left and the Polya degree cannot change the optimum."""
+    model = UR5Flexible()
+    q = np.array([0.01, -0.4, 0.5, 0.3, 0.02, -0.3, 0.02])
+    qd = np.array([0.05, -0.3, 0.3, 0.2, 0.0, -0.2, 0.1])
+    ctrl = LPVMPC(model, LineSE3(), horizon=3, polya_degree=2)
+    d = ctrl.step_data(0.785, q, qd)  # t + T_s = 0.795 (edge 1-2), t + 2 T_s = 0.805 (edge 2-3)
+    nodes_q = reference_configurations(model, LineSE3(), pose(model, np.zeros(6))[0], np.zeros(6),
+                                       np.linspace(0.0, 2.0, 6), 0.05)
+
+    def node_model(i: int) -> tuple[np.ndarray, np.ndarray]:  # A, B (tau_L1 enters only e)
+        A, B, _ = discretize(*ur5_error_model(model.K, model.C, model.J_m, 10.0, 18.0,
+                                              *scheduled_terms(model, nodes_q[i], 0.05), 0.0), 0.01)
+        return A, B
+
+    for (j, vertex), node in {(0, 0): 1, (0, 1): 2, (1, 0): 2, (1, 1): 3}.items():
+        A, B = node_model(node)
+        assert_allclose(d["steps"][j][vertex][0], A, rtol=1e-12, atol=1e-14)
+        assert_allclose(d["steps"][j][vertex][1], B, rtol=1e-12, atol=1e-14)
+    assert not np.allclose(node_model(1)[1], node_model(2)[1], rtol=1e-3)  # the vertices differ
+    optima = []
+    for n_p in (0, 3):
+        nominal = LPVMPC(model, LineSE3(), horizon=3, polya_degree=n_p, polytope="task_nominal")
+        dn = nominal.step_data(0.785, q, qd)
+        for step in dn["steps"]:
+            assert all(np.array_equal(step[0][k], step[1][k]) for k in range(3))
+        nominal.evaluate(0.785, q, qd, np.zeros(0))
+        optima.append(nominal.problem.problem.value)
+    assert_allclose(optima[0], optima[1], rtol=1e-6)
+    with pytest.raises(ValueError, match="controller.polytope"):
+        LPVMPC(model, LineSE3(), polytope="box64")
