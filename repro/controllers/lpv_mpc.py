@@ -302,8 +302,11 @@ def ur5_error_model(K: float, C: float, J_m: float, K_p: float, K_d: float, rho:
 
     with ``rho = (M_L^-1)_11``, ``g`` the linear rows of ``J_b M_L^-1 e_1``, ``b^T`` the first three
     entries of ``e_1^T M_L S_b`` and ``tau_L1`` the link-side torque (1) asks of joint 1 at v = 0 (held
-    over the horizon: the known part of E(theta)). The translational block is exactly decoupled from
-    the angular one in this linear model, so leaving the angular states out loses nothing.
+    over the horizon: the known part of E(theta)). The angular error states do not feed back into these
+    (the angular part of eta is law (2) alone, and m depends on sigma and v only), so the translational
+    prediction is exact without them; the coupling is one-way: m also drives the angular twist error
+    (by the angular rows of J_b M_L^-1 e_1, as large as g: ~1.2 rad/m along the task), and that effect
+    of v is outside the MPC's cost (NOTES.md, "Orientation").
     """
     if not C > 0:
         raise ValueError(f"model.C must be > 0 for the MPC's spring-torque coordinates, got {C!r}")
