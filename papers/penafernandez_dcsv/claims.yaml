@@ -40,8 +40,9 @@
   source: sec. V, fig. 5
   note: >-
     check, not evidence: distance from the printed end point at t = 2 s against a threshold we chose
-    (1 mm); every MPC run misses by more (aux16N CASE 2 1.46 mm, aux16 CASE 1 2.05 mm), so it cannot
-    tell aux16 from aux16N (with lambda = 0.01 it misses by 0.96 mm). The paper's cause of the miss is tested by aux16_end_miss_from_torsion
+    (1 mm); every MPC run misses by more (aux16N CASE 2 1.68 mm, aux16 CASE 1 1.73 mm; first pass's
+    rho_frozen form 1.46, 2.05 mm), so it cannot tell aux16 from aux16N (with lambda = 0.01 and the
+    rho_frozen form it missed by 0.96 mm). The paper's cause of the miss is tested by aux16_end_miss_from_torsion
 - id: aux16_end_miss_from_torsion
   figure: fig5
   experiments: [aux16_case2, aux16_case1]
@@ -54,11 +55,13 @@
   source: sec. V, fig. 5
   note: >-
     end-point miss of aux16 with the torsion (CASE 2) over that without it (CASE 1, practically rigid):
-    the paper's cause implies a larger miss in CASE 2. Fails (0.74) at our readings: the CASE 1 run misses
-    by more (2.05 against 1.51 mm). Not a disagreement with the paper: it passes under five declared
-    alternatives (J_m = 0.01: 1.12; binding DCSV polytope: 6.8; T_s = 20 ms: 1.16; R = 1: 1.01;
-    lambda = 0.2: 1.02), so at our readings the miss is the N = 2 MPC's tracking lag, and at others the
-    torsion's (NOTES.md)
+    the paper's cause implies a larger miss in CASE 2. Passes with the task simplex (1.08: 1.87 against
+    1.73 mm), WEAK: its only control (N_p = 0) passes too (1.078), and it depends on the polytope: the
+    first pass's rho_frozen form gives 0.74 (fail; CASE 1 2.05 against 1.51 mm). With rho_frozen it
+    passed under five declared alternatives (J_m = 0.01: 1.12; binding DCSV polytope: 6.8; T_s = 20 ms:
+    1.16; R = 1: 1.01; lambda = 0.2: 1.02): the ordering of two mm-scale misses follows modelling
+    choices; no control that removes the torsion from one run only is available (a rigid arm in both
+    gives exactly 1, inside the range). NOTES.md
   controls:
     - id: polya_off
       overrides: [controller.polya_degree=0]
@@ -76,9 +79,12 @@
   note: >-
     RMS error of aux16N over aux16, CASE 2. 'improved' read as at least 0.1 % lower (was < 1, which counts
     as improved a ratio of 1 - 4e-7, what two runs that differ only in the Polya degree give; 0.1 % is
-    chosen, not printed, and was not set against the value, which is 2.6 % below 1). The gain comes from N alone: with N = 2 in both runs
-    (only N_p raised) the ratio is 1 to 4e-7 (control same_horizon). Depends on dcsv_radius (binding
-    polytope: 1.16) and dls_damping (lambda = 0.01: 1.013)
+    chosen, not printed, and was not set against the value). 0.939 with the task simplex (rho_frozen:
+    0.974). The gain comes from N: with N = 2 in both runs (only N_p raised) the ratio is 1.0000
+    (control same_horizon, fails); N_p = 0 in both gives 0.937 and no polytope at all (theta at its
+    predicted point, control nominal_polytope) 0.943: neither the Polya degree nor the polytope makes the
+    improvement. With rho_frozen it depended on dcsv_radius (binding polytope: 1.16) and dls_damping
+    (lambda = 0.01: 1.013)
   controls:
     - id: same_horizon
       overrides: [controller.horizon=2]
@@ -99,7 +105,10 @@
   unit: "-"
   tolerance: {range: [0.0, 0.999]}
   source: sec. V, fig. 5
-  note: "as the CASE 2 claim ('improved' read as at least 0.1 % lower RMS; was < 1)"
+  note: >-
+    as the CASE 2 claim ('improved' read as at least 0.1 % lower RMS; was < 1). 0.838 with the task
+    simplex (rho_frozen: 0.740). WEAK now: raising N_p alone at N = 2 (control same_horizon) also improves,
+    by 0.3 % (0.9971; rho_frozen: 1 - 4e-8), and no polytope (nominal_polytope) gives 0.898
   controls:
     - id: same_horizon
       overrides: [controller.horizon=2]
@@ -119,7 +128,7 @@
   source: sec. V, fig. 6
   note: >-
     max |q1' - theta1'|/sqrt(2) (the physical rate mismatch of joint 1) of aux16 over aux16N, CASE 2
-    ('orders of magnitude' read as >= 1e2). Fails (1.0): the mismatch is set by the spring and the torque
+    ('orders of magnitude' read as >= 1e2). Fails (1.40; rho_frozen 1.00): the mismatch is set by the spring and the torque
     joint 1 must transmit, which the MPC barely changes; no declared alternative rescues it (NOTES.md).
     The printed formula read literally does not drop either (violation_printed_formula_drop_case1)
   controls:
@@ -139,7 +148,7 @@
   note: >-
     physical rate mismatch |q1' - theta1'|/sqrt(2); fig. 6a's axis (0 to ~6e-6) read as order 1e-6.
     Fails: with K = 1e11 N m/rad it is ~1.6e-12 rad/s for every controller (the deflection is tau/K); no
-    declared alternative rescues it. The printed formula evaluated literally gives 1.6e-6 here
+    declared alternative rescues it. The printed formula evaluated literally gives 8.9e-7 here (rho_frozen 1.6e-6)
     (violation_printed_formula_scale_aux16_case1), rounding of a quantity zero by construction
   controls:
     - id: case2_spring
@@ -195,7 +204,7 @@
     the printed A(q) = (I - S_b (S_b^T S_b)^-1 S_b^T) S_b (S_b^T S_b)^-1 evaluated literally in double
     precision (S_b = J_b^-1; the exactly singular start left out): max of aux16 over that of aux16N,
     CASE 1. The formula is zero by construction, so its values are rounding that grows with cond(J_b)
-    (1e10-1e12 in the first samples, 1e3-1e4 later: the wrist stays near its singularity); fails (0.24)
+    (1e10-1e12 in the first samples, 1e3-1e4 later: the wrist stays near its singularity); fails (0.31; rho_frozen 0.24)
     under every declared alternative: rounding does not follow the controller
   controls:
     - id: case2_spring
@@ -212,7 +221,7 @@
   tolerance: {range: [1.0e-7, 1.0e-5]}
   source: fig. 6a; A(q) of sec. II item (ii)
   note: >-
-    passes (1.6e-6 rad/s) but as rounding: the maximum comes from the first samples after the singular
+    passes (8.9e-7 rad/s; rho_frozen 1.6e-6) but as rounding: the maximum comes from the first samples after the singular
     start (t = 0.02 s, cond(J_b) ~ 1e12; 1e-13 to 1e-11 once the arm has left it); the CASE 2 run gives
     1.9e-5 (control case2_spring), and it flips with inputs that do not touch the kinematics (T_s = 20 ms:
     8.7e-8; R = 1: 1.8e-5). The paper's order 1e-6 is consistent with rounding of this kind; it says
@@ -231,7 +240,7 @@
   unit: rad/s
   tolerance: {range: [1.0e-11, 1.0e-9]}
   source: fig. 6b; A(q) of sec. II item (ii)
-  note: "fails (6.6e-6 rad/s) under every declared alternative: the rounding near the singular start is as large as for aux16"
+  note: "fails (2.9e-6 rad/s; rho_frozen 6.6e-6) under every declared alternative of the first pass: the rounding near the singular start is as large as for aux16"
   controls:
     - id: case2_spring
       overrides: [model.K=9.025, model.C=6.650, integrator=rk4]
