@@ -31,8 +31,10 @@ paper:
         horizontal, 0.392 m up) is closest to that between the printed start and end points (0.311 m,
         0.440 m), and it keeps the orientation constant, as a straight path with no printed orientation
         change suggests (NOTES.md, "Scene placement and path"). It puts the end effector 94 mm from the
-        printed end point; the target is the printed segment, so q_end enters only the MPC's scheduling
-        bounds (rho along the joint-space segment).
+        printed end point; the target is the printed segment, so q_end enters only the rho_frozen form's
+        scheduling bounds (rho along the joint-space segment): the task simplex's vertices come from the
+        reference's IK, which q_end does not enter, so at the default polytope this alternative changes
+        nothing.
       alternatives:
         # meets the printed end point to 1.2 mm with the same scene placement (yaw, offset unchanged);
         # it turns the orientation by -pi/3 over the motion, which LineSE3 (constant orientation) does not
@@ -91,7 +93,7 @@ paper:
         lambda_0_2: [controller.damping=0.2]
     scheduling_bounds:
       text: "(8)-(9): theta in a polytope with vertices A^[j], B^[j]; the bounds of theta are not printed"
-      reading: "rho = (M_L^-1)_11 over 21 configurations of the joint segment, widened by 25 % of its range each side"
+      reading: "rho = (M_L^-1)_11 over 21 configurations of the joint segment, widened by 25 % of its range each side (used by the rho_frozen polytope only)"
       why: >-
         chosen (NOTES.md, "LPV model") so that the measured rho stays inside the polytope when the joints
         leave the straight joint-space segment (the task follows a Cartesian line)
