@@ -31,8 +31,10 @@ paper:
         horizontal, 0.392 m up) is closest to that between the printed start and end points (0.311 m,
         0.440 m), and it keeps the orientation constant, as a straight path with no printed orientation
         change suggests (NOTES.md, "Scene placement and path"). It puts the end effector 94 mm from the
-        printed end point; the target is the printed segment, so q_end enters only the MPC's scheduling
-        bounds (rho along the joint-space segment).
+        printed end point; the target is the printed segment, so q_end enters only the rho_frozen form's
+        scheduling bounds (rho along the joint-space segment): the task simplex's vertices come from the
+        reference's IK, which q_end does not enter, so at the default polytope this alternative changes
+        nothing.
       alternatives:
         # meets the printed end point to 1.2 mm with the same scene placement (yaw, offset unchanged);
         # it turns the orientation by -pi/3 over the motion, which LineSE3 (constant orientation) does not
@@ -91,13 +93,29 @@ paper:
         lambda_0_2: [controller.damping=0.2]
     scheduling_bounds:
       text: "(8)-(9): theta in a polytope with vertices A^[j], B^[j]; the bounds of theta are not printed"
-      reading: "rho = (M_L^-1)_11 over 21 configurations of the joint segment, widened by 25 % of its range each side"
+      reading: "rho = (M_L^-1)_11 over 21 configurations of the joint segment, widened by 25 % of its range each side (used by the rho_frozen polytope only)"
       why: >-
         chosen (NOTES.md, "LPV model") so that the measured rho stays inside the polytope when the joints
         leave the straight joint-space segment (the task follows a Cartesian line)
       alternatives:
         margin_0: [controller.rho_margin=0.0]
         margin_1: [controller.rho_margin=1.0]
+    scheduling_polytope:
+      text: >-
+        (7)-(9): A_i(theta) = sum_{j=1}^{n_theta} theta_j A_i^[j], n_theta = 6, theta measured online and its
+        future values barycentric coordinates of the simplex; the vertices A^[j] and the scheduling
+        functions are not printed
+      reading: >-
+        task simplex: 6 vertices = our error model at the configurations that put the end effector on the
+        reference at t = 0, 0.4, ..., 2 s; step j (time t + j T_s) robust over the simplex edge whose nodes
+        bracket t + j T_s (moving with the reference along the horizon), the position on it common to the steps
+      why: >-
+        criteria written before any run of it (NOTES.md, "The task simplex"): n_theta = 6 as printed,
+        vertices the arm passes through on this task, theta of future steps predicted from the reference's
+        time law, an LP no larger than the frozen form's (10 ms step), node times uniform (nothing tuned)
+      alternatives:
+        # the first pass's form: two vertices rho in [rho_min, rho_max], g and b measured and frozen
+        rho_frozen: [controller.polytope=rho_frozen]
     input_bound:
       text: "(9): v_k in a polytope U, bounds not printed"
       reading: "|v|_inf <= v_max = 1 m/s^2"
@@ -152,18 +170,18 @@ paper:
       labels: {aux16_case1: aux16 CASE 1, aux16_case2: aux16 CASE 2, aux16N_case1: aux16N CASE 1,
                aux16N_case2: aux16N CASE 2}
       panels:
-        - {experiments: [aux16_case1, aux16_case2], title: "(a) aux16 (N = N_p = 2); paper scale 1e-6"}
-        - {experiments: [aux16N_case1, aux16N_case2], title: "(b) aux16N (N = 3, N_p = 5); paper scale 1e-10"}
-      title: "Fig. 6: kinematic-constraint violation ||A^T(q) q'||_inf"
+        - {experiments: [aux16_case1, aux16_case2], paper_scale: 1.0e-6, title: "(a) aux16 (N = N_p = 2)"}
+        - {experiments: [aux16N_case1, aux16N_case2], paper_scale: 1.0e-10, title: "(b) aux16N (N = 3, N_p = 5)"}
+      title: "Fig. 6: ||A^T(q) q'||_inf, physical rate mismatch (solid) and the printed A(q) in floating point (dashed)"
     fig3:
       kind: stick_figures
       experiments: [aux02_case2]
-      times: [0.0, 0.4, 0.8, 1.2, 1.6, 2.0]
-      title: "Fig. 3: aux02, CASE 2 (stick figures; the paper's CoppeliaSim snapshots)"
+      times_ms: [0.05, 175.5, 462.3, 586.7, 899.6, 1128.2]  # printed "s", read as ms (inside the 0-2 s run)
+      title: "Fig. 3: aux02, CASE 2 (stick figures at the paper's snapshot times)"
     fig4:
       kind: stick_figures
       experiments: [aux16N_case1]
-      times: [0.0, 0.4, 0.8, 1.2, 1.6, 2.0]
+      times_ms: [0.05, 45.9, 154.9, 396.2, 1593.29, 1716.0]  # printed "s" ("716s" read 1716), as ms
       title: "Fig. 4: aux16N (N = 3, N_p = 5), CASE 1 (stick figures)"
     polya:
       experiments: [polya]
