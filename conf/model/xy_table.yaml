@@ -12,7 +12,7 @@ d: 1.00         # [m] distance between the slideways
 r: 0.01         # [m] belt-wheel radius
 J1: 0.0022      # [kg m^2] motor 1 + belt wheel
 J2: 0.000158    # [kg m^2] motor 2 + belt wheel
-k: 0.46         # [N/m] spindle stiffness at the rims ("k = 0.46 [N/m]" in all simulations)
+k: 460.0        # [N/m] spindle stiffness at the rims: "k = 0.46 [N/m]" read as 0.46 N/mm (NOTES.md sec. 3)
 w: [30.0, 9.0, 20.0]        # [N] Coulomb friction forces at the rims (printed "w1 = 30 [Nm]", ...)
 friction_smoothing: 0.05    # [m/s] tanh regularisation of sign(v) (NOTES.md: why)
 kinematics: rigid           # rigid transverse (NOTES.md sec. 1); 'sheared' = y = r phi2, first order

@@ -33,7 +33,8 @@ paper:
         the D^-inversion rates and gamma_g = 500) was adopted after 0.1 failed the tracking readings: it is an
         alternative, not the reading
       alternatives:
-        run_of_record_kd5_estimated: ["controller.K_d=[5.0,5.0]", controller.derivative_source=estimated, controller.gamma_g=500.0]
+        # the D^-inversion needs D^(0) > 0: the first reading's D0 (also for tau_r0_printed_gains' zero weights)
+        run_of_record_kd5_estimated: ["controller.K_d=[5.0,5.0]", controller.derivative_source=estimated, controller.gamma_g=500.0, "controller.D0=[0.5,0.1]"]
         just_above_quarter: ["controller.K_d=[0.3,0.3]"]
     tau_d_rates:
       text: >-
@@ -49,7 +50,7 @@ paper:
         and keeps tau_r - tau_d small independently of the estimation errors. The exact plant rates are an oracle
         a controller with unknown D, C, g cannot use: an alternative only
       alternatives:
-        estimated_gamma_g_500: [controller.derivative_source=estimated, controller.gamma_g=500.0]
+        estimated_gamma_g_500: [controller.derivative_source=estimated, controller.gamma_g=500.0, "controller.D0=[0.5,0.1]"]
         plant: [controller.derivative_source=plant]
     reference_model:
       text: >-

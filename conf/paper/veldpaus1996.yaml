@@ -25,19 +25,20 @@ paper:
         "In all simulations, the spindle flexibility k is set to k = 0.46 [N/m]" (sec. 5.1); App. A prints
         K = k [[1,0,-1],[0,0,0],[-1,0,1]] on the belt-wheel angles (r = 0.01 m, Table 1)
       reading: >-
-        0.46 N/m between the two rims (spring torque k r^2 (phi1 - phi3)), model.k=0.46
+        0.46 N/mm between the two rims (a dropped "m" of the scan; spring torque k r^2 (phi1 - phi3)),
+        model.k=460
       why: >-
-        the decisive criterion of NOTES.md sec. 3 is not a claim: the paper's explicit Euler at 100 Hz
-        stays bounded over its 8 s and 40 s runs; the torsional reading (4600 N/m) diverges within 1.6 s.
-        NOTES sec. 3 also cites, as support, fig3's large deformation and the Floquet multipliers' k -> 0
-        limit, which are claim values (conclusion_deformation_large, floquet_multipliers_equal_one): the
-        reading is not independent of them, though 0.46 itself is printed and nothing was tuned.
-        Issue 15's second criterion (the spindle can move the left slide against w3 = 20 N) is NOT met by
-        this reading: the spring force k d theta is about 0.2 N, the left slide's speed stays near 1 % of
-        the right one's in fig3; k = 460 N/m meets both criteria (left/right speed 0.86, Euler bounded)
+        the two criteria of the brief, both physical and written before any claim was looked at (NOTES.md
+        sec. 3): the spindle must be able to move the left slide against its friction w3 = 20 N (the spindle
+        is the left slide's only drive), and the paper's explicit Euler at 100 Hz stays bounded over its 8 s
+        and 40 s runs. Of the readings 0.46, 46, 460 and 4600 N/m only 460 meets both: at 0.46 N/m the spring
+        force k d theta is ~0.2 N and the left slide's largest speed is 1.2 % of the right one's in fig3 (the
+        transverse pivots about a stuck end), 13 % at 46 N/m, 86 % at 460 N/m; 4600 N/m (0.46 N m/rad,
+        literally App. A's K) makes Euler unstable on a 24 rad/s mode. The first two passes used 0.46 N/m
+        literally: it is the first alternative
       alternatives:
+        k_printed_n_per_m: [model.k=0.46]   # "0.46 [N/m]" literally at the rims (the first passes' reading)
         k_n_per_cm: [model.k=46]     # "0.46 N/cm" (a dropped "c" of the scan)
-        k_n_per_mm: [model.k=460]    # "0.46 N/mm" (a dropped "m"): meets both criteria above
         k_torsional: [model.k=4600]  # 0.46 N m/rad on the belt-wheel angles, literally App. A's K
     transverse_kinematics:
       text: >-
