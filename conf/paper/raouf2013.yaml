@@ -134,6 +134,9 @@ paper:
     closed_loop:
       kind: closed_loop
       description: whole closed loop linearised at rest at the first vertex, against each weight (check of props. 3-5)
+    floquet:
+      kind: floquet
+      description: "Floquet exponents of the time-varying internal dynamics A_f(t) along the periodic reference, against each weight (props. 4-5)"
 
     alpha2_0p91:
       kind: simulate_unstable
@@ -168,12 +171,14 @@ paper:
       experiments: [nyquist, stability]
       kind: nyquist_eigenvalues
       paper_alpha_c: 0.92
+      paper_ylim: [0.0, 2500.0]
       title: "Fig. 6: stability of link 2, (a) Nyquist diagram, (b) eigenvalues against alpha2"
     fig7:
       experiments: [stability]
       kind: eigenvalues
       link: 1
       paper_alpha_c: 0.85
+      paper_ylim: [-500.0, 2000.0]
       title: "Fig. 7: stability of link 1, eigenvalues against alpha1"
     fig8:
       experiments: [fig8]
@@ -229,6 +234,10 @@ paper:
       experiments: [closed_loop]
       kind: closed_loop_figure
       title: "Closed-loop check of the critical weights: the whole 8-state loop linearised at rest"
+    floquet:
+      experiments: [floquet]
+      kind: floquet_figure
+      title: "Time-varying internal dynamics A_f(t) along the periodic triangle: Floquet against frozen time"
     alpha2_above:
       experiments: [alpha2_above]
       title: "alpha2 = 0.95 > alpha2_c: the loop diverges within 2 ms (time in s)"

@@ -83,6 +83,77 @@
     a check that the analysis is about the simulated loop (REVIEW q. 10): it measures the same m~2 = 0 as
     alpha2_c (0.928885 vs 0.928886), so it is not a second reproduction of 0.92
 
+# --- the time-varying internal dynamics along the periodic reference (issue 17) ---------------------------
+- id: internal_dynamics_floquet_stable
+  figure: floquet
+  experiments: [floquet]
+  statement: "props. 4-5: for alpha = (0.8, 0.9) the origin of the flexible error dynamics x_f' = A_f(t) x_f (49), (58) is uniformly asymptotically stable"
+  metric: scalar
+  args: {experiment: floquet, name: floquet_max_used}
+  paper: "< 0"
+  unit: "1/s"
+  tolerance: {range: [null, -1.0e-6]}
+  source: sec. 4.3-4.4, props. 4-5, eqs. (49), (53), (58)-(59)
+  kind: reproduction
+  controls:
+    - id: undamped
+      overrides: ["model.zeta=[0.0,0.0]"]
+      why: "no structural damping (the paper prints none): the frozen A_f0 is then marginal and the time-varying Coriolis terms decide"
+  note: >-
+    the largest Floquet exponent log|mu|/T over both links of the periodic A_f(t) computed from the model
+    along the triangle (the paper's Delta(t) -> 0 is false on a periodic motion: Delta does not decay);
+    the tolerance is the sign (1e-6 1/s, far above the numerics: the exponents' sum matches the mean
+    trace of A_f(t) to 1e-8, Liouville). Frozen-time and Floquet agree here (NOTES.md, "Time-varying
+    internal dynamics")
+- id: alpha2_c_floquet
+  figure: floquet
+  experiments: [floquet]
+  statement: "alpha2c = 0.92: the weight at which the internal dynamics of link 2 along the motion lose stability"
+  metric: scalar
+  args: {experiment: floquet, name: alpha2_c_floquet}
+  paper: 0.92
+  unit: "-"
+  tolerance: {abs: 0.01}
+  source: sec. 5, fig. 6b, prop. 4
+  kind: reproduction
+  controls:
+    - id: no_payload
+      overrides: [model.m_p=0.0, model.J_p=0.0]
+      why: "a bare link 2 (payload left out of the mode shape and the Lagrangian), a simpler model someone might have used"
+  note: >-
+    the first weight with a Floquet exponent > 0 of the periodic A_f(t) (grid 0.05, bisection to 1e-4),
+    not the frozen A_f0 at the first vertex (alpha2_c); both are the singular weight M44/(beta2 M42),
+    which does not depend on the configuration
+- id: alpha1_c_floquet
+  figure: floquet
+  experiments: [floquet]
+  statement: "alpha1c = 0.85: the weight at which the internal dynamics of link 1 along the motion lose stability"
+  metric: scalar
+  args: {experiment: floquet, name: alpha1_c_floquet}
+  paper: 0.85
+  unit: "-"
+  tolerance: {abs: 0.01}
+  source: sec. 5, fig. 7, prop. 5
+  kind: reproduction
+  controls:
+    - id: no_payload
+      overrides: [model.m_p=0.0, model.J_p=0.0]
+      why: "no payload at the tip of link 2 (a lighter tip load on link 1's mode), a simpler model"
+  note: >-
+    fails like alpha1_c: the periodic A_f(t) of link 1 is Floquet-stable up to 1.604, the smallest
+    singular weight M33/(beta1 M31) along the triangle (above it m~1(t) changes sign during the lap)
+- id: floquet_liouville
+  figure: floquet
+  experiments: [floquet]
+  statement: "(numerical check, ours) the Floquet exponents' sum equals the mean trace of A_f(t) (Liouville), link 2 at alpha2 = 0.9"
+  metric: scalar_gap
+  args: {experiment: floquet, a: alpha2_floquet_sum_used, b: alpha2_mean_trace_used}
+  paper: 0.0
+  unit: "1/s"
+  tolerance: {abs: 1.0e-6}
+  source: NOTES.md, Time-varying internal dynamics
+  kind: check
+
 # --- the critical weights in simulation (issue 17) ---------------------------------------------------------
 - id: alpha2_c_simulated
   figure: alpha2_above

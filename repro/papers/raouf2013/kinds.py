@@ -8,6 +8,8 @@ Runge-Kutta method can only follow with steps below ~0.1 ms: the paper config in
 * ``stability`` (eigenvalues of the linear internal dynamics against alpha for both links and the
   critical weights, figs. 6b, 7), ``nyquist_diagram`` (fig. 6a), ``closed_loop`` (the whole loop
   linearised against each weight): analyses, no simulation;
+* ``floquet`` (the Floquet exponents of the time-varying internal dynamics A_f(t) along the periodic
+  reference against each weight, beside the frozen-time eigenvalues: ``repro.papers.raouf2013.time_varying``);
 * ``simulate_unstable`` (a closed-loop run that the paper implies must diverge: its status is what
   happened, ``diverged`` when it did, and the experiment declares ``expect: diverged``).
 """
@@ -24,12 +26,15 @@ from omegaconf import DictConfig
 
 from repro.analysis.internal_dynamics import (closed_loop_eigenvalues, critical_alpha,
                                               critical_alpha_coupled, first_unstable,
-                                              internal_eigenvalues, nyquist, singular_alpha)
+                                              internal_eigenvalues, nyquist, singular_alpha,
+                                              weighted_mass)
 from repro.controllers.output_redefinition import OutputRedefinition
 from repro.experiments import build, declare_closed_loop, required, run_closed_loop
 from repro.integrators.base import ProgressFn
 from repro.models.two_flexible_link import TwoFlexibleLink
 from repro.registry import Declared, experiment_kind
+from repro.papers.raouf2013.time_varying import (desired_joint_motion, floquet_along, paper_matrix,
+                                                  periodic_internal_dynamics)
 from repro.results import Result
 from repro.simulation import ClosedLoop
 from repro.trajectories.virtual_space import QuasiStaticReference
@@ -49,13 +54,20 @@ def _static(columns: list[str], scalars: list[str]) -> Any:
 
 
 _LINKS = (1, 2)
-_STABILITY_COLUMNS = ["alpha"] + [f"link{k}_eig{j}_{p}" for k in _LINKS for j in (1, 2) for p in ("re", "im")]
+_STABILITY_COLUMNS = (["alpha"] + [f"link{k}_eig{j}_{p}" for k in _LINKS for j in (1, 2) for p in ("re", "im")]
+                      + [f"link{k}_sqrt_k_over_m" for k in _LINKS])
 _STABILITY_SCALARS = ["q_eval"] + [f"alpha{k}_{s}" for k in _LINKS for s in (
     "c", "c_formula", "c_gap", "c_min_along", "c_max_along", "used", "c_coupled", "c_slope",
     "c_slope_min_along", "c_slope_max_along")]
 _NYQUIST_SCALARS = ["alpha2", "static_gain", "min_re", "max_re", "min_im", "expected_static_gain"]
 _CLOSED_COLUMNS = ["alpha"] + [f"link{k}_{c}_max_re" for k in _LINKS for c in ("hierarchical", "exact")]
 _CLOSED_SCALARS = ["alpha_used"] + [f"alpha{k}_c_closed_loop" for k in _LINKS]
+_FLOQUET_GRID = np.linspace(0.0, 1.8, 37)
+_FLOQUET_COLUMNS = ["alpha"] + [f"link{k}_{c}" for k in _LINKS for c in (
+    "floquet_max", "frozen_worst", "frozen_mean")]
+_FLOQUET_SCALARS = [f"alpha{k}_{c}" for k in _LINKS for c in (
+    "c_floquet", "used", "floquet_used", "floquet_sum_used", "mean_trace_used", "frozen_worst_used",
+    "frozen_mean_used", "delta_rel_max")] + ["floquet_max_used"]
 _UNSTABLE_SCALARS = ("diverged", "t_diverged", "max_abs_q_f2", "growth_q_f2")
 
 
@@ -90,6 +102,9 @@ def stability(cfg: DictConfig, name: str, progress: ProgressFn | None = None) ->
         for j in range(2):
             data[f"link{link}_eig{j + 1}_re"] = ev[:, j].real
             data[f"link{link}_eig{j + 1}_im"] = ev[:, j].imag
+        # sqrt(K / |m~|) from the mass matrix alone (the modulus of a complex pair: |lambda|^2 = K / m~)
+        k_f = model.stiffness_matrix()[link + 1, link + 1]
+        data[f"link{link}_sqrt_k_over_m"] = np.sqrt(k_f / np.abs([weighted_mass(model, q0, link, a) for a in alphas]))
         a_c = critical_alpha(model, q0, link)
         formula = singular_alpha(model, q0, link)
         along = np.array([singular_alpha(model, qk, link) for qk in q_path])
@@ -170,6 +185,68 @@ def closed_loop(cfg: DictConfig, name: str, progress: ProgressFn | None = None) 
             flags=[m > 0 for m in data[f"link{link}_hierarchical_max_re"]])
         if progress is not None:
             progress(float(link))
+    return Result(name, pd.DataFrame(data), scalars, "ok", "", time.perf_counter() - start, 0.0)
+
+
+def _floquet_point(model: TwoFlexibleLink, motion: Any, link: int, alpha: float) -> tuple[float, float, float]:
+    """(largest Floquet exponent, worst and mean frozen-time max Re eigenvalue) of A_f(t) at one weight
+    [1/s]; +inf for all three where m~(t) changes sign along the motion (A_f(t) passes through the singular
+    weight of prop. 1, and the linear internal dynamics are not defined there)."""
+    dyn = periodic_internal_dynamics(model, motion, link, alpha)
+    f, r = (2, 0) if link == 1 else (3, 1)
+    m_t = np.array([model.mass_matrix(q)[f, f] - alpha * model.beta[link - 1] * model.mass_matrix(q)[f, r]
+                    for q in motion.q])
+    if m_t.min() <= 0.0 <= m_t.max():
+        return float("inf"), float("inf"), float("inf")
+    frozen = dyn.frozen_max_re()
+    try:
+        largest = floquet_along(dyn).largest
+    except (RuntimeError, ValueError, np.linalg.LinAlgError):
+        # a linear flow started at the identity leaves the floating-point range within one segment
+        # (0.1 s) only by growing: just above the singular weight, where an exponent is of order 1e4 1/s
+        largest = float("inf")
+    return largest, float(frozen.max()), float(np.mean(frozen[:-1]))
+
+
+@experiment_kind("floquet", declare=_static(_FLOQUET_COLUMNS, _FLOQUET_SCALARS))
+def floquet_analysis(cfg: DictConfig, name: str, progress: ProgressFn | None = None) -> Result:
+    """Floquet exponents of the time-varying internal dynamics A_f(t) (49), (58) along the periodic
+    reference, against each weight (the other at its configured value does not enter: each link's
+    internal dynamics hold the other link on its desired motion), beside the frozen-time eigenvalues
+    (worst instant and time mean), the critical weight from the Floquet exponents (bisection to 1e-4), and
+    at the configured weights: the exponents' sum against the mean trace (Liouville's formula, a numerics
+    check) and the largest relative size of Delta(t) = A_f(t) - A_f0 (53), (59) over the period."""
+    start = time.perf_counter()
+    model = build(cfg.model)
+    ref = QuasiStaticReference(model, build(cfg.trajectory), float(cfg.controller.dt_reference),
+                               int(cfg.controller.elbow))
+    motion = desired_joint_motion(ref, 800)
+    grid = _FLOQUET_GRID
+    data: dict[str, Any] = {"alpha": grid}
+    scalars: dict[str, Any] = {}
+    largest_used = []
+    for link in _LINKS:
+        points = [_floquet_point(model, motion, link, float(a)) for a in grid]
+        for j, col in enumerate(("floquet_max", "frozen_worst", "frozen_mean")):
+            data[f"link{link}_{col}"] = [p[j] for p in points]
+        scalars[f"alpha{link}_c_floquet"] = first_unstable(
+            lambda a: _floquet_point(model, motion, link, a)[0] > 0.0, grid, 1e-4, flags=[p[0] > 0.0 for p in points])
+        used = float(cfg.controller[f"alpha{link}"])
+        dyn = periodic_internal_dynamics(model, motion, link, used)
+        exps = floquet_along(dyn)
+        frozen = dyn.frozen_max_re()
+        A0 = paper_matrix(model, motion.q[0], link, used)
+        scalars.update({
+            f"alpha{link}_used": used, f"alpha{link}_floquet_used": exps.largest,
+            f"alpha{link}_floquet_sum_used": float(np.sum(exps.exponents)),
+            f"alpha{link}_mean_trace_used": dyn.mean_trace(),
+            f"alpha{link}_frozen_worst_used": float(frozen.max()),
+            f"alpha{link}_frozen_mean_used": float(np.mean(frozen[:-1])),
+            f"alpha{link}_delta_rel_max": float(max(np.linalg.norm(Ak - A0) for Ak in dyn.A) / np.linalg.norm(A0))})
+        largest_used.append(exps.largest)
+        if progress is not None:
+            progress(link / 2.0)
+    scalars["floquet_max_used"] = float(max(largest_used))
     return Result(name, pd.DataFrame(data), scalars, "ok", "", time.perf_counter() - start, 0.0)
 
 
