@@ -137,6 +137,9 @@ paper:
     floquet:
       kind: floquet
       description: "Floquet exponents of the time-varying internal dynamics A_f(t) along the periodic reference, against each weight (props. 4-5)"
+    sector:
+      kind: sector
+      description: "the non-linearity psi of prop. 4 along the motion, its sector bound (51)-(52), small-gain test with G of fig. 6a"
 
     alpha2_0p91:
       kind: simulate_unstable
@@ -238,6 +241,10 @@ paper:
       experiments: [floquet]
       kind: floquet_figure
       title: "Time-varying internal dynamics A_f(t) along the periodic triangle: Floquet against frozen time"
+    sector:
+      experiments: [sector]
+      kind: sector_figure
+      title: "Prop. 4: the non-linearity psi, eqs. (47)-(52): harmonic coefficients a(t), b(t) and the sector gain along the motion"
     alpha2_above:
       experiments: [alpha2_above]
       title: "alpha2 = 0.95 > alpha2_c: the loop diverges within 2 ms (time in s)"

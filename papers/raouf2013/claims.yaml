@@ -154,6 +154,40 @@
   source: NOTES.md, Time-varying internal dynamics
   kind: check
 
+# --- the sector bounds of psi, eqs. (47)-(52) (issue 17) --------------------------------------------------
+- id: sector_small_gain
+  figure: sector
+  experiments: [sector]
+  statement: "prop. 4: psi(t, y) lies in the sector (52) and the connection (50) of the linear part with psi is asymptotically stable"
+  metric: scalar
+  args: {experiment: sector, name: small_gain}
+  paper: "< 1"
+  unit: "-"
+  tolerance: {range: [0.0, 1.0]}
+  source: sec. 4.3, prop. 4, eqs. (50)-(52)
+  kind: reproduction
+  controls:
+    - id: undamped
+      overrides: ["model.zeta=[0.0,0.0]"]
+      why: "no structural damping (the paper prints none): the resonance of G(s) is then unbounded"
+  note: >-
+    k sup|G(jw)| with k = sup_t(|a| + |b|) the sector gain of (52) reconstructed from the model
+    (NOTES.md, "Sector bounds of psi") and G(s) of fig. 6a at alpha2 = 0.9: the circle criterion for a
+    symmetric sector [-k, k] with a stable G (a sufficient condition, ours; the paper argues passivity
+    instead, which its G with a position output does not have: nyquist_right_half_plane)
+- id: sector_bound_52
+  figure: sector
+  experiments: [sector]
+  statement: "(check, ours) psi(t, y) of (51) stays in the sector (52): |psi| <= k |y| along the motion for |y| <= 0.5 rad"
+  metric: scalar
+  args: {experiment: sector, name: sector_ratio_max}
+  paper: "<= 1"
+  unit: "-"
+  tolerance: {range: [0.0, 1.0]}
+  source: sec. 4.3, eqs. (51)-(52)
+  kind: check
+  note: "true by the identity (51) once g is a first harmonic of q_r2 (its residual at other angles is stored: harmonic_residual)"
+
 # --- the critical weights in simulation (issue 17) ---------------------------------------------------------
 - id: alpha2_c_simulated
   figure: alpha2_above

@@ -146,6 +146,27 @@ def floquet_figure(spec: Mapping[str, Any], results: Mapping[str, Result], path:
     return notes
 
 
+@figure_kind("sector_figure")
+def sector_figure(spec: Mapping[str, Any], results: Mapping[str, Result], path: Path) -> list[str]:
+    """a(t), b(t) and |a| + |b| of psi (47)-(52) along the motion, with the sector gain k."""
+    res = results[spec["experiments"][0]]
+    d, s = res.data, res.scalars
+    fig, ax = plt.subplots(figsize=(7.0, 4.2))
+    ax.plot(d["t"], d["a"], lw=1.2, label="a(t), coefficient of sin q_r2 [N m]")
+    ax.plot(d["t"], d["b"], lw=1.2, label="b(t), coefficient of cos q_r2 [N m]")
+    ax.plot(d["t"], d["k_t"], "k", lw=1.0, label="|a(t)| + |b(t)|")
+    ax.axhline(float(s["k_paper"]), color="C3", ls="--", lw=0.9, label=f"k = sup(|a| + |b|) = {float(s['k_paper']):.3g}")
+    ax.set_xlabel("Time [s]")
+    ax.set_ylabel("[N m]")
+    ax.grid(True, alpha=0.3)
+    ax.legend(fontsize=7)
+    save_figure(fig, spec, path)
+    return [f"sector (52): -k y^2 <= y psi <= k y^2 with k = {float(s['k_paper']):.4g} N m/rad (sqrt(a^2 + b^2): "
+            f"{float(s['k_tight']):.4g}), {float(s['k_paper']) / float(s['K_f2']):.2e} of K_f2; sup |G(jw)| at alpha2 = "
+            f"{float(s['alpha2']):g}: {float(s['hinf_G']):.4g}; k sup|G| = {float(s['small_gain']):.4g} (< 1: the circle "
+            f"criterion for the symmetric sector holds); largest |psi| / (k |y|) {float(s['sector_ratio_max']):.4f}"]
+
+
 @figure_kind("triangle")
 def triangle(spec: Mapping[str, Any], results: Mapping[str, Result], path: Path) -> list[str]:
     """Fig. 5: (a) the desired path Y_d against X_d with its vertices, (b) x_d(t), y_d(t)."""

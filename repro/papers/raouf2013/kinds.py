@@ -10,6 +10,8 @@ Runge-Kutta method can only follow with steps below ~0.1 ms: the paper config in
   linearised against each weight): analyses, no simulation;
 * ``floquet`` (the Floquet exponents of the time-varying internal dynamics A_f(t) along the periodic
   reference against each weight, beside the frozen-time eigenvalues: ``repro.papers.raouf2013.time_varying``);
+* ``sector`` (the non-linearity psi of prop. 4 along the motion, its sector bounds (51)-(52) and the
+  small-gain form of the circle criterion: ``repro.papers.raouf2013.sector``);
 * ``simulate_unstable`` (a closed-loop run that the paper implies must diverge: its status is what
   happened, ``diverged`` when it did, and the experiment declares ``expect: diverged``).
 """
@@ -33,6 +35,7 @@ from repro.experiments import build, declare_closed_loop, required, run_closed_l
 from repro.integrators.base import ProgressFn
 from repro.models.two_flexible_link import TwoFlexibleLink
 from repro.registry import Declared, experiment_kind
+from repro.papers.raouf2013.sector import hinf_norm_second_order, psi, row_terms, sector_along
 from repro.papers.raouf2013.time_varying import (desired_joint_motion, floquet_along, paper_matrix,
                                                   periodic_internal_dynamics)
 from repro.results import Result
@@ -68,6 +71,9 @@ _FLOQUET_COLUMNS = ["alpha"] + [f"link{k}_{c}" for k in _LINKS for c in (
 _FLOQUET_SCALARS = [f"alpha{k}_{c}" for k in _LINKS for c in (
     "c_floquet", "used", "floquet_used", "floquet_sum_used", "mean_trace_used", "frozen_worst_used",
     "frozen_mean_used", "delta_rel_max")] + ["floquet_max_used"]
+_SECTOR_COLUMNS = ["t", "a", "b", "k_t", "theta_d"]
+_SECTOR_SCALARS = ["alpha2", "k_paper", "k_tight", "hinf_G", "small_gain", "small_gain_tight", "sector_ratio_max",
+                   "harmonic_residual", "K_f2"]
 _UNSTABLE_SCALARS = ("diverged", "t_diverged", "max_abs_q_f2", "growth_q_f2")
 
 
@@ -248,6 +254,44 @@ def floquet_analysis(cfg: DictConfig, name: str, progress: ProgressFn | None = N
             progress(link / 2.0)
     scalars["floquet_max_used"] = float(max(largest_used))
     return Result(name, pd.DataFrame(data), scalars, "ok", "", time.perf_counter() - start, 0.0)
+
+
+@experiment_kind("sector", declare=_static(_SECTOR_COLUMNS, _SECTOR_SCALARS))
+def sector_analysis(cfg: DictConfig, name: str, progress: ProgressFn | None = None) -> Result:
+    """psi(t, y) of prop. 4 along the desired motion: the harmonic coefficients a(t), b(t) of (47)-(48),
+    the sector gain k of (52), sup |G(jw)| of the link-2 linear part at the configured alpha2 (start of the
+    motion, fig. 6a), their product (< 1: the circle criterion for the symmetric sector holds), the largest
+    |psi| / (k |y|) over the motion and |y| <= 0.5 rad (<= 1 by (51)), and the largest residual of the
+    first-harmonic form of g at other angles (the structure (48) assumes)."""
+    start = time.perf_counter()
+    model = build(cfg.model)
+    ref = QuasiStaticReference(model, build(cfg.trajectory), float(cfg.controller.dt_reference),
+                               int(cfg.controller.elbow))
+    motion = desired_joint_motion(ref, 400)
+    sec = sector_along(model, motion.t, motion.q, motion.qd, motion.qdd)
+    k_t = np.abs(sec.a) + np.abs(sec.b)
+    y = np.linspace(-0.5, 0.5, 201)
+    y = y[y != 0.0]
+    ratio = max(float(np.max(np.abs(psi(a, b, th, y)) / (sec.k_paper * np.abs(y))))
+                for a, b, th in zip(sec.a, sec.b, sec.theta_d))
+    residual = 0.0
+    for k in range(0, len(motion.t), 20):
+        q, qd, qdd = motion.q[k], motion.qd[k], motion.qdd[k]
+        e = 0.5 * (row_terms(model, q, qd, qdd, float(q[3])) + row_terms(model, q, qd, qdd, float(q[3]) + np.pi))
+        for th in (0.3, 1.7, -2.5):
+            residual = max(residual, abs(row_terms(model, q, qd, qdd, th)
+                                         - (sec.a[k] * np.sin(th) + sec.b[k] * np.cos(th) + e)))
+    alpha2 = float(cfg.controller.alpha2)
+    m_t = weighted_mass(model, motion.q[0], 2, alpha2)
+    k_f, d_f = model.stiffness_matrix()[3, 3], model.damping_matrix()[3, 3]
+    hinf = hinf_norm_second_order(alpha2 * float(model.beta[1]), m_t, d_f, k_f) if m_t > 0 else float("inf")
+    scalars = {"alpha2": alpha2, "k_paper": sec.k_paper, "k_tight": sec.k_tight, "hinf_G": hinf,
+               "small_gain": sec.k_paper * hinf, "small_gain_tight": sec.k_tight * hinf,
+               "sector_ratio_max": ratio, "harmonic_residual": residual, "K_f2": float(k_f)}
+    data = pd.DataFrame({"t": sec.t, "a": sec.a, "b": sec.b, "k_t": k_t, "theta_d": sec.theta_d})
+    if progress is not None:
+        progress(1.0)
+    return Result(name, data, scalars, "ok", "", time.perf_counter() - start, 0.0)
 
 
 def _declare_unstable(cfg: DictConfig) -> Declared:

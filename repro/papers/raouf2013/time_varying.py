@@ -161,7 +161,8 @@ def floquet_along(dynamics: PeriodicInternalDynamics, segments: int = 40, method
             Phi = floquet(dynamics, h, k * h, rtol=rtol, atol=1e-14, method=method).monodromy
         except RuntimeError:  # stiff near the singular weight (an eigenvalue -D/m~ -> -inf): implicit
             Phi = floquet(dynamics, h, k * h, rtol=rtol, atol=1e-14, method="Radau").monodromy
-        log_det += float(np.log(abs(np.linalg.det(Phi))))
+        with np.errstate(divide="ignore"):  # a decayed fast mode (singular Phi) gives log_det = -inf
+            log_det += float(np.log(abs(np.linalg.det(Phi))))
         P = Phi @ P
         norm = float(np.linalg.norm(P))
         P, log_scale = P / norm, log_scale + np.log(norm)

@@ -1,4 +1,5 @@
-"""The time-varying internal dynamics A_f(t) of raouf2013 and their Floquet exponents (issue 17)."""
+"""The time-varying internal dynamics A_f(t) of raouf2013, their Floquet exponents, and the non-linearity psi
+of prop. 4 with its sector bounds (issue 17)."""
 
 from __future__ import annotations
 
@@ -10,6 +11,7 @@ from numpy.testing import assert_allclose
 
 from repro.analysis.internal_dynamics import internal_matrix
 from repro.models.two_flexible_link import TwoFlexibleLink
+from repro.papers.raouf2013.sector import harmonic_coefficients, hinf_norm_second_order, psi, row_terms, sector_along
 from repro.papers.raouf2013.time_varying import (DesiredJointMotion, PeriodicInternalDynamics,
                                                   desired_joint_motion, floquet_along, internal_matrix_along,
                                                   paper_matrix, periodic_internal_dynamics)
@@ -83,3 +85,40 @@ def test_undamped_internal_dynamics_are_floquet_unstable() -> None:
     res = floquet_along(periodic_internal_dynamics(model, motion, 2, 0.9))
     assert_allclose(res.largest, 3.2076e-4, rtol=1e-2)
     np.testing.assert_array_less(0.0, res.largest)
+
+
+def test_row_terms_are_a_first_harmonic_of_q_r2() -> None:
+    """g(t, theta) = a sin + b cos + e exactly (the structure of (47)-(48)), at instants of the motion."""
+    model, motion = _motion(0.01)
+    for k in (0, 57, 133, 290):
+        q, qd, qdd = motion.q[k], motion.qd[k], motion.qdd[k]
+        a, b, e = harmonic_coefficients(model, q, qd, qdd)
+        for th in (-2.9, -0.4, 0.8, 2.2):
+            assert_allclose(row_terms(model, q, qd, qdd, th), a * np.sin(th) + b * np.cos(th) + e, atol=1e-12)
+
+
+def test_psi_identity_and_sector() -> None:
+    """(51) is g(theta_d) - g(theta_d - y), and |psi| <= (|a| + |b|) |y| (52)."""
+    model, motion = _motion(0.01)
+    q, qd, qdd = motion.q[133], motion.qd[133], motion.qdd[133]
+    a, b, _ = harmonic_coefficients(model, q, qd, qdd)
+    th = float(q[3])
+    y = np.linspace(-0.8, 0.8, 33)
+    direct = np.array([row_terms(model, q, qd, qdd, th) - row_terms(model, q, qd, qdd, th - yk) for yk in y])
+    assert_allclose(psi(a, b, th, y), direct, atol=1e-12)
+    assert np.all(np.abs(direct) <= (abs(a) + abs(b)) * np.abs(y) + 1e-15)
+
+
+def test_hinf_norm_closed_form_against_a_frequency_sweep() -> None:
+    gain, m, d, k = 2.7, 0.0156, 0.33, 536.0
+    w = np.linspace(0.0, 400.0, 400001)
+    sweep = np.max(np.abs(gain / (k - m * w**2 + 1j * d * w)))
+    assert_allclose(hinf_norm_second_order(gain, m, d, k), sweep, rtol=1e-6)
+    assert hinf_norm_second_order(gain, m, 0.0, k) == float("inf")
+    assert_allclose(hinf_norm_second_order(gain, m, 10.0, k), gain / k)  # overdamped: the static gain
+
+
+def test_sector_regression_along_the_triangle() -> None:
+    model, motion = _motion(0.01)
+    sec = sector_along(model, motion.t, motion.q, motion.qd, motion.qdd)
+    assert_allclose([sec.k_paper, sec.k_tight], [0.35953, 0.33832], rtol=1e-3)
