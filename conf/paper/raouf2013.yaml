@@ -58,10 +58,13 @@ paper:
         this law gives |Q'| = 0.54 (4/T), |Q''| = 1.56 (4/T)^2: the velocity axes need T in [1.1, 2.1),
         the acceleration axes T in [2.5, 3.5), so no single T fits both. Alternatives written from these
         axes before running them: T = 2 (two laps in fig. 5b's 4 s, fits the velocity axes) and T = 3
-        (fits the acceleration axes)
+        (fits the acceleration axes). Read instead as bounds only (peaks within +-2 and +-4, not above
+        half of them), the fastest time scale inside both axes is T = 4 sqrt(1.56/4) = 2.5 s (|Q'| = 0.86,
+        |Q''| = 3.99; issue 17, written from the axes before running it)
       alternatives:
         two_laps_in_4s: [trajectory.period=2.0]
         period_3s: [trajectory.period=3.0]
+        period_2p5s: [trajectory.period=2.5]
     gains:
       text: 'sec. 5, l. 1143-1145: "The controller''s parameters are chosen by using a trial and error method as follow: K_p1 = K_d1 = K_p2 = K_d2 ... 100 and 250" (scan: "1 1 2 2100 and 250.p d p dK K K K= = = =")'
       reading: "K_p1 = K_d1 = 100, K_p2 = K_d2 = 250 (the brief's reading)"

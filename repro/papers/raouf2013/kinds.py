@@ -267,7 +267,7 @@ def sector_analysis(cfg: DictConfig, name: str, progress: ProgressFn | None = No
     model = build(cfg.model)
     ref = QuasiStaticReference(model, build(cfg.trajectory), float(cfg.controller.dt_reference),
                                int(cfg.controller.elbow))
-    motion = desired_joint_motion(ref, 400)
+    motion = desired_joint_motion(ref, 800)
     sec = sector_along(model, motion.t, motion.q, motion.qd, motion.qdd)
     k_t = np.abs(sec.a) + np.abs(sec.b)
     y = np.linspace(-0.5, 0.5, 201)
@@ -275,7 +275,7 @@ def sector_analysis(cfg: DictConfig, name: str, progress: ProgressFn | None = No
     ratio = max(float(np.max(np.abs(psi(a, b, th, y)) / (sec.k_paper * np.abs(y))))
                 for a, b, th in zip(sec.a, sec.b, sec.theta_d))
     residual = 0.0
-    for k in range(0, len(motion.t), 20):
+    for k in range(0, len(motion.t), 40):
         q, qd, qdd = motion.q[k], motion.qd[k], motion.qdd[k]
         e = 0.5 * (row_terms(model, q, qd, qdd, float(q[3])) + row_terms(model, q, qd, qdd, float(q[3]) + np.pi))
         for th in (0.3, 1.7, -2.5):
