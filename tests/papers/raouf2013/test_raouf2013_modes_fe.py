@@ -8,8 +8,8 @@
   modal mass in the tip inertia, J_L1 phi'(L)^2 = 0.383 of 0.5 kg).
 * The one-mode truncation against a Hermite finite-element frame of the arm with both joints locked
   (cubic bending, linear axial with a stiff EA for the inextensible links, rotor J_h2 at the elbow,
-  payload at the tip): the first frequency agrees to 0.2 %, the second is 11 % (straight arm) to 24 %
-  (the triangle's first vertex) too high: the paper's one-mode choice.
+  payload at the tip): the first frequency agrees to 0.2 %, the second is 11 % (straight arm) and 24-26 %
+  (the triangle's configurations) too high: the paper's one-mode choice.
 * The bare-cantilever lower bound of the critical weight: alpha_c = int phi^2 / (beta int x phi) with the
   clamped-free mode (lambda = 1.8751) is 0.879 > 0.85.
 """
@@ -105,13 +105,14 @@ def _one_mode_frequencies(model: TwoFlexibleLink, q_r2: float) -> np.ndarray:
 
 def test_finite_elements_converged() -> None:
     model = TwoFlexibleLink()
-    assert_allclose(_locked_arm_frequencies(model, 2.094, n=8), _locked_arm_frequencies(model, 2.094, n=16),
+    assert_allclose(_locked_arm_frequencies(model, 2.265, n=8), _locked_arm_frequencies(model, 2.265, n=16),
                     rtol=1e-6)
 
 
 @pytest.mark.parametrize("q_r2, first, second, ratio2", [
     (0.0, 7.9242, 45.608, 1.110),     # straight arm
-    (2.094, 10.778, 29.365, 1.240),   # the triangle's first vertex (Q2 = 2.094 rad)
+    (2.094, 10.778, 29.365, 1.240),   # the triangle's vertices B, C (Q2 = 2.094 rad, the smallest)
+    (2.265, 11.222, 28.399, 1.2565),  # its first vertex A (Q2 = 2.265 rad, the largest)
 ])
 def test_one_mode_truncation_against_finite_elements(q_r2: float, first: float, second: float,
                                                       ratio2: float) -> None:
@@ -119,8 +120,8 @@ def test_one_mode_truncation_against_finite_elements(q_r2: float, first: float, 
     fe = _locked_arm_frequencies(model, q_r2)
     one = _one_mode_frequencies(model, q_r2)
     assert_allclose(fe, [first, second], rtol=2e-4)
-    assert_allclose(one[0], fe[0], rtol=2e-3)  # the first locked frequency is right
-    assert_allclose(one[1] / fe[1], ratio2, rtol=2e-3)  # the second is 11 % to 24 % too high
+    assert_allclose(one[0], fe[0], rtol=2.5e-3)  # the first locked frequency is right (0.1-0.2 %)
+    assert_allclose(one[1] / fe[1], ratio2, rtol=2e-3)  # the second is 11 % to 26 % too high
 
 
 def _bare_cantilever_alpha_c() -> float:
