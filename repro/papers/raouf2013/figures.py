@@ -45,7 +45,7 @@ def _paper_format_axes(ax: Any, res: Result, link: int, paper_alpha_c: float | N
                        paper_ylim: tuple[float, float]) -> list[str]:
     """The paper's format of figs. 6b, 7: linear axes, alpha in [0, 1], the printed eigenvalue range. The
     printed range fits the modulus |lambda| = sqrt(K/m~) of the complex pair (drawn from the mass matrix,
-    dashed), not the real part -D/(2 m~), which stays within a few tens of 1/s."""
+    dashed), not the real part -D/(2 m~), which stays within about a hundred 1/s while the pair is complex."""
     d = res.data
     a = d["alpha"].to_numpy()
     inside = a <= 1.0
@@ -65,12 +65,14 @@ def _paper_format_axes(ax: Any, res: Result, link: int, paper_alpha_c: float | N
     ax.legend(fontsize=7, loc="upper left")
     complex_pair = np.abs(ev[0].imag) > 0
     gap = float(np.max(np.abs(np.abs(ev[0]) - root)[complex_pair & inside] / root[complex_pair & inside]))
-    reach = a[inside][np.argmax(np.maximum(np.abs(ev[0]), np.abs(ev[1]))[inside] >= paper_ylim[1])] if np.any(
-        np.maximum(np.abs(ev[0]), np.abs(ev[1]))[inside] >= paper_ylim[1]) else float("nan")
+    modulus = np.maximum(np.abs(ev[0]), np.abs(ev[1]))[inside]
+    top = np.flatnonzero(modulus >= paper_ylim[1])
+    reach = f"at alpha{link} = {a[inside][top[0]]:.3f}" if top.size else "nowhere in [0, 1]"
+    re_pair = ev[0].real[complex_pair & inside]
     return [f"link {link}, paper's format (linear, alpha in [0, 1], eigenvalue axis {paper_ylim[0]:g}..{paper_ylim[1]:g}): "
             f"|lambda| = sqrt(K/m~) to {gap:.1e} (relative) wherever the pair is complex; |lambda| reaches the "
-            f"top of the printed axis at alpha{link} = {reach:.3f} (nan: not in [0, 1]); Re lambda spans "
-            f"[{float(min(e.real[inside].min() for e in ev)):.1f}, {float(max(e.real[inside].max() for e in ev)):.1f}] 1/s"]
+            f"top of the printed axis {reach}; where the pair is complex its real part spans "
+            f"[{float(re_pair.min()):.1f}, {float(re_pair.max()):.1f}] 1/s"]
 
 
 @figure_kind("eigenvalues")
