@@ -4,6 +4,7 @@ from __future__ import annotations
 
 from collections.abc import Iterator
 
+import numpy as np
 import pytest
 from hydra import compose, initialize_config_dir
 from numpy.testing import assert_allclose
@@ -13,7 +14,7 @@ from repro.cli import CONF_DIR
 from repro.config.schema import register
 from repro.experiments import build
 from repro.integrators import AdaptiveRK
-from repro.papers.raouf2013.kinds import nyquist_diagram, stability
+from repro.papers.raouf2013.kinds import nyquist_diagram, sector_analysis, stability
 
 
 @pytest.fixture()
@@ -31,8 +32,8 @@ def test_paper_config_composes(hydra_context: None) -> None:
     c = paper_cfg()
     assert set(c.paper.experiments) == {"fig8", "exact", "radau", "damping", "alpha2_above", "stability", "nyquist",
                                         "closed_loop", "alpha2_0p91", "alpha2_0p93", "alpha1_0p90", "alpha1_1p03",
-                                        "alpha1_1p10"}
-    assert {"fig5", "fig6", "fig7", "fig8", "fig9", "fig10", "fig11"} <= set(c.paper.figures)
+                                        "alpha1_1p10", "floquet", "sector"}
+    assert {"fig5", "fig6", "fig7", "fig8", "fig9", "fig10", "fig11", "floquet", "sector"} <= set(c.paper.figures)
     integrator = build(c.integrator)
     assert isinstance(integrator, AdaptiveRK) and integrator.method == "LSODA" and not integrator.hold
     assert build(c.trajectory).period == pytest.approx(4.0)
@@ -79,8 +80,33 @@ def test_figure_kinds_draw_from_results(hydra_context: None, tmp_path) -> None:
 
     results = {"stability": stability(paper_cfg(), "stability"),
                "nyquist": nyquist_diagram(paper_cfg(), "nyquist")}
-    notes6 = nyquist_and_eigenvalues({"experiments": ["nyquist", "stability"], "paper_alpha_c": 0.92}, results, tmp_path / "f6.png")
-    notes7 = eigenvalues({"experiments": ["stability"], "link": 1}, results, tmp_path / "f7.png")
+    notes6 = nyquist_and_eigenvalues({"experiments": ["nyquist", "stability"], "paper_alpha_c": 0.92,
+                                      "paper_ylim": [0.0, 2500.0]}, results, tmp_path / "f6.png")
+    notes7 = eigenvalues({"experiments": ["stability"], "link": 1, "paper_ylim": [-500.0, 2000.0]}, results,
+                         tmp_path / "f7.png")
     assert (tmp_path / "f6.png").stat().st_size > 0 and (tmp_path / "f7.png").stat().st_size > 0
-    assert f"{results['stability'].scalars['alpha2_c']:.6f}" in notes6[0]
-    assert f"{results['stability'].scalars['alpha1_c']:.6f}" in notes7[0]
+    assert f"{results['stability'].scalars['alpha2_c']:.6f}" in notes6[1]
+    assert f"{results['stability'].scalars['alpha1_c']:.6f}" in notes7[1]
+    # the paper's format: link 2's |lambda| reaches the printed 2500 1/s just below the singular weight,
+    # link 1's nowhere in [0, 1]
+    assert "reaches the top of the printed axis at alpha2 = 0.92" in notes6[0]
+    assert "nowhere in [0, 1]" in notes7[0]
+
+
+def test_stability_modulus_is_sqrt_k_over_m(hydra_context: None) -> None:
+    """Figs. 6b/7 in the paper's format: |lambda| of the complex pair is sqrt(K/m~) (product of the roots)."""
+    d = stability(paper_cfg(), "stability").data
+    for link in (1, 2):
+        lam = d[f"link{link}_eig1_re"].to_numpy() + 1j * d[f"link{link}_eig1_im"].to_numpy()
+        pair = np.abs(lam.imag) > 0
+        assert pair.sum() > 100
+        assert_allclose(np.abs(lam[pair]), d[f"link{link}_sqrt_k_over_m"].to_numpy()[pair], rtol=1e-9)
+
+
+def test_sector_experiment(hydra_context: None) -> None:
+    s = sector_analysis(paper_cfg(), "sector").scalars
+    assert s["harmonic_residual"] < 1e-10
+    assert 0.5 < s["sector_ratio_max"] <= 1.0
+    assert_allclose(s["small_gain"], s["k_paper"] * s["hinf_G"], rtol=1e-12)
+    assert_allclose(s["small_gain"], 0.01589, rtol=2e-3)  # regression
+    assert sector_analysis(paper_cfg("model.zeta=[0.0,0.0]"), "sector").scalars["small_gain"] == float("inf")
