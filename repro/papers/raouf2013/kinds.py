@@ -200,8 +200,8 @@ def _floquet_point(model: TwoFlexibleLink, motion: Any, link: int, alpha: float)
     weight of prop. 1, and the linear internal dynamics are not defined there)."""
     dyn = periodic_internal_dynamics(model, motion, link, alpha)
     f, r = (2, 0) if link == 1 else (3, 1)
-    m_t = np.array([model.mass_matrix(q)[f, f] - alpha * model.beta[link - 1] * model.mass_matrix(q)[f, r]
-                    for q in motion.q])
+    masses = [model.mass_matrix(q) for q in motion.q]
+    m_t = np.array([M[f, f] - alpha * model.beta[link - 1] * M[f, r] for M in masses])
     if m_t.min() <= 0.0 <= m_t.max():
         return float("inf"), float("inf"), float("inf")
     frozen = dyn.frozen_max_re()

@@ -130,18 +130,12 @@ class FloquetExponents:
     the paper's weights they are of order exp(-40) and above the singular weight of order exp(+900))."""
 
     exponents: np.ndarray  # [1/s] log|mu_j| / T, descending (-inf where a multiplier is lost to rounding)
-    log_det: float  # [-] log|det Phi(T, 0)|, from the product of the segments' determinants
     period: float  # [s]
 
     @property
     def largest(self) -> float:
         """The largest exponent [1/s]: < 0 asymptotically stable, > 0 unstable."""
         return float(self.exponents[0])
-
-    @property
-    def spectral_radius_log(self) -> float:
-        """log of the largest multiplier modulus, T times ``largest``."""
-        return self.largest * self.period
 
 
 def floquet_along(dynamics: PeriodicInternalDynamics, segments: int = 40, method: str = "DOP853",
@@ -152,23 +146,22 @@ def floquet_along(dynamics: PeriodicInternalDynamics, segments: int = 40, method
     period (each from ``repro.analysis.floquet.monodromy`` started at the identity at its own t0),
     renormalised after each factor with the logarithm of the scale kept, so that neither the decay of the
     damped mode (exp(-40) over a period at alpha2 = 0.9) nor the growth above the singular weight over-
-    or underflows (an explicit method, Radau where it fails; each segment starts from the identity, so atol = 1e-14 is relative to O(1) entries)."""
+    or underflows. An explicit method, Radau where it fails (stiff near the singular weight); each
+    segment starts from the identity, so atol = 1e-14 is small against its O(1) entries."""
     T = dynamics.period
     h = T / segments
-    P, log_scale, log_det = np.eye(2), 0.0, 0.0
+    P, log_scale = np.eye(2), 0.0
     for k in range(segments):
         try:
             Phi = floquet(dynamics, h, k * h, rtol=rtol, atol=1e-14, method=method).monodromy
         except RuntimeError:  # stiff near the singular weight (an eigenvalue -D/m~ -> -inf): implicit
             Phi = floquet(dynamics, h, k * h, rtol=rtol, atol=1e-14, method="Radau").monodromy
-        with np.errstate(divide="ignore"):  # a decayed fast mode (singular Phi) gives log_det = -inf
-            log_det += float(np.log(abs(np.linalg.det(Phi))))
         P = Phi @ P
         norm = float(np.linalg.norm(P))
         P, log_scale = P / norm, log_scale + np.log(norm)
     with np.errstate(divide="ignore"):
         exps = (np.log(np.abs(np.linalg.eigvals(P))) + log_scale) / T
-    return FloquetExponents(exponents=np.sort(exps)[::-1], log_det=log_det, period=T)
+    return FloquetExponents(exponents=np.sort(exps)[::-1], period=T)
 
 
 def paper_matrix(model: TwoFlexibleLink, q: np.ndarray, link: int, alpha: float) -> np.ndarray:
@@ -179,5 +172,6 @@ def paper_matrix(model: TwoFlexibleLink, q: np.ndarray, link: int, alpha: float)
     return np.array([[0.0, 1.0], [-model.stiffness_matrix()[f, f] / m_t, -model.damping_matrix()[f, f] / m_t]])
 
 
-__all__ = ["DesiredJointMotion", "FloquetExponents", "PeriodicInternalDynamics", "desired_joint_motion", "floquet_along",
-           "internal_acceleration", "internal_matrix_along", "paper_matrix", "periodic_internal_dynamics"]
+__all__ = ["DesiredJointMotion", "FloquetExponents", "PeriodicInternalDynamics", "desired_joint_motion",
+           "floquet_along", "internal_acceleration", "internal_matrix_along", "paper_matrix",
+           "periodic_internal_dynamics"]
