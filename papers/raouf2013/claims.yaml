@@ -160,18 +160,18 @@
   experiments: [sector]
   statement: "prop. 4: psi(t, y) lies in the sector (52) and the connection (50) of the linear part with psi is asymptotically stable"
   metric: scalar
-  args: {experiment: sector, name: small_gain}
-  paper: "< 1"
+  args: {experiment: sector, name: small_gain_margin}
+  paper: "> 1"
   unit: "-"
-  tolerance: {range: [0.0, 1.0]}
+  tolerance: {range: [1.0, null]}
   source: sec. 4.3, prop. 4, eqs. (50)-(52)
   kind: reproduction
   controls:
     - id: undamped
       overrides: ["model.zeta=[0.0,0.0]"]
-      why: "no structural damping (the paper prints none): the resonance of G(s) is then unbounded"
+      why: "no structural damping (the paper prints none): the resonance of G(s) is then unbounded (margin 0)"
   note: >-
-    k sup|G(jw)| with k = sup_t(|a| + |b|) the sector gain of (52) reconstructed from the model
+    the margin 1 / (k sup|G(jw)|) (> 1: small gain) with k = sup_t(|a| + |b|) the sector gain of (52) reconstructed from the model
     (NOTES.md, "Sector bounds of psi") and G(s) of fig. 6a at alpha2 = 0.9: the circle criterion for a
     symmetric sector [-k, k] with a stable G (a sufficient condition, ours; the paper argues passivity
     instead, which its G with a position output does not have: nyquist_right_half_plane)

@@ -164,9 +164,10 @@ def sector_figure(spec: Mapping[str, Any], results: Mapping[str, Result], path: 
     ax.legend(fontsize=7)
     save_figure(fig, spec, path)
     return [f"sector (52): -k y^2 <= y psi <= k y^2 with k = {float(s['k_paper']):.4g} N m/rad (sqrt(a^2 + b^2): "
-            f"{float(s['k_tight']):.4g}), {float(s['k_paper']) / float(s['K_f2']):.2e} of K_f2; sup |G(jw)| at alpha2 = "
-            f"{float(s['alpha2']):g}: {float(s['hinf_G']):.4g}; k sup|G| = {float(s['small_gain']):.4g} (< 1: the circle "
-            f"criterion for the symmetric sector holds); largest |psi| / (k |y|) {float(s['sector_ratio_max']):.4f}"]
+            f"{float(s['k_tight']):.4g}), {float(s['k_paper']) / float(s['K_f2']):.2e} of K_f2; 1 / sup |G(jw)| at alpha2 = "
+            f"{float(s['alpha2']):g}: {float(s['inv_hinf_G']):.4g} N m/rad; margin 1 / (k sup|G|) = "
+            f"{float(s['small_gain_margin']):.4g} (> 1: the circle criterion for the symmetric sector holds); "
+            f"largest |psi| / (k |y|) {float(s['sector_ratio_max']):.4f}"]
 
 
 @figure_kind("triangle")

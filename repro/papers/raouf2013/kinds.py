@@ -35,7 +35,7 @@ from repro.experiments import build, declare_closed_loop, required, run_closed_l
 from repro.integrators.base import ProgressFn
 from repro.models.two_flexible_link import TwoFlexibleLink
 from repro.registry import Declared, experiment_kind
-from repro.papers.raouf2013.sector import hinf_norm_second_order, psi, row_terms, sector_along
+from repro.papers.raouf2013.sector import inverse_hinf_second_order, psi, row_terms, sector_along
 from repro.papers.raouf2013.time_varying import (desired_joint_motion, floquet_along, paper_matrix,
                                                   periodic_internal_dynamics)
 from repro.results import Result
@@ -72,8 +72,8 @@ _FLOQUET_SCALARS = [f"alpha{k}_{c}" for k in _LINKS for c in (
     "c_floquet", "used", "floquet_used", "floquet_sum_used", "mean_trace_used", "frozen_worst_used",
     "frozen_mean_used", "delta_rel_max")] + ["floquet_max_used"]
 _SECTOR_COLUMNS = ["t", "a", "b", "k_t", "theta_d"]
-_SECTOR_SCALARS = ["alpha2", "k_paper", "k_tight", "hinf_G", "small_gain", "small_gain_tight", "sector_ratio_max",
-                   "harmonic_residual", "K_f2"]
+_SECTOR_SCALARS = ["alpha2", "k_paper", "k_tight", "inv_hinf_G", "small_gain_margin", "small_gain_margin_tight",
+                   "sector_ratio_max", "harmonic_residual", "K_f2"]
 _UNSTABLE_SCALARS = ("diverged", "t_diverged", "max_abs_q_f2", "growth_q_f2")
 
 
@@ -259,8 +259,9 @@ def floquet_analysis(cfg: DictConfig, name: str, progress: ProgressFn | None = N
 @experiment_kind("sector", declare=_static(_SECTOR_COLUMNS, _SECTOR_SCALARS))
 def sector_analysis(cfg: DictConfig, name: str, progress: ProgressFn | None = None) -> Result:
     """psi(t, y) of prop. 4 along the desired motion: the harmonic coefficients a(t), b(t) of (47)-(48),
-    the sector gain k of (52), sup |G(jw)| of the link-2 linear part at the configured alpha2 (start of the
-    motion, fig. 6a), their product (< 1: the circle criterion for the symmetric sector holds), the largest
+    the sector gain k of (52), 1 / sup |G(jw)| of the link-2 linear part at the configured alpha2 (start of
+    the motion, fig. 6a; 0 when G is unstable or undamped), the margin 1 / (k sup |G|) (> 1: the circle
+    criterion for the symmetric sector holds; finite where sup |G| is not, so that it survives storage), the largest
     |psi| / (k |y|) over the motion and |y| <= 0.5 rad (<= 1 by (51)), and the largest residual of the
     first-harmonic form of g at other angles (the structure (48) assumes)."""
     start = time.perf_counter()
@@ -284,9 +285,9 @@ def sector_analysis(cfg: DictConfig, name: str, progress: ProgressFn | None = No
     alpha2 = float(cfg.controller.alpha2)
     m_t = weighted_mass(model, motion.q[0], 2, alpha2)
     k_f, d_f = model.stiffness_matrix()[3, 3], model.damping_matrix()[3, 3]
-    hinf = hinf_norm_second_order(alpha2 * float(model.beta[1]), m_t, d_f, k_f) if m_t > 0 else float("inf")
-    scalars = {"alpha2": alpha2, "k_paper": sec.k_paper, "k_tight": sec.k_tight, "hinf_G": hinf,
-               "small_gain": sec.k_paper * hinf, "small_gain_tight": sec.k_tight * hinf,
+    inv_hinf = inverse_hinf_second_order(alpha2 * float(model.beta[1]), m_t, d_f, k_f) if m_t > 0 else 0.0
+    scalars = {"alpha2": alpha2, "k_paper": sec.k_paper, "k_tight": sec.k_tight, "inv_hinf_G": inv_hinf,
+               "small_gain_margin": inv_hinf / sec.k_paper, "small_gain_margin_tight": inv_hinf / sec.k_tight,
                "sector_ratio_max": ratio, "harmonic_residual": residual, "K_f2": float(k_f)}
     data = pd.DataFrame({"t": sec.t, "a": sec.a, "b": sec.b, "k_t": k_t, "theta_d": sec.theta_d})
     if progress is not None:

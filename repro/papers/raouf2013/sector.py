@@ -23,7 +23,8 @@ order there).
 
 With psi in the symmetric sector [-k, k], the circle criterion for the connection (50), with the stable
 ``G(s) = C_f^T (sI - A_f0)^-1 B_f`` of fig. 6a, reduces to the small-gain condition
-``k sup_w |G(jw)| < 1``: that is the sufficient condition prop. 4 needs (ours, not printed).
+``k sup_w |G(jw)| < 1``: that is the sufficient condition prop. 4 needs (ours, not printed). It is stored
+as the margin ``inf_w |1/G(jw)| / k > 1`` (finite also where G has an undamped resonance: 0 there).
 """
 
 from __future__ import annotations
@@ -90,15 +91,15 @@ def sector_along(model: TwoFlexibleLink, t: np.ndarray, q: np.ndarray, qd: np.nd
     return SectorAlongMotion(t=np.asarray(t, dtype=float), a=coef[:, 0], b=coef[:, 1], theta_d=q[:, _R].copy())
 
 
-def hinf_norm_second_order(gain: float, m: float, d: float, k: float) -> float:
-    """sup_w |gain / (k - m w^2 + j d w)| for m, d, k > 0 (closed form: the peak at w^2 = k/m - d^2/(2 m^2)
-    when that is positive, else the static gain)."""
+def inverse_hinf_second_order(gain: float, m: float, d: float, k: float) -> float:
+    """1 / sup_w |G(jw)| = inf_w |k - m w^2 + j d w| / |gain| for G = gain / (m s^2 + d s + k), m, k > 0,
+    d >= 0 (closed form: the minimum at w^2 = k/m - d^2/(2 m^2) when that is positive, else at w = 0;
+    0 for d = 0, the undamped resonance)."""
     w2 = k / m - d**2 / (2 * m**2)
     if w2 <= 0.0:
-        return abs(gain) / k
-    den = abs(k - m * w2 + 1j * d * np.sqrt(w2))
-    return float("inf") if den == 0.0 else float(abs(gain) / den)
+        return k / abs(gain)
+    return float(abs(k - m * w2 + 1j * d * np.sqrt(w2)) / abs(gain))
 
 
-__all__ = ["SectorAlongMotion", "harmonic_coefficients", "hinf_norm_second_order", "psi", "row_terms",
+__all__ = ["SectorAlongMotion", "harmonic_coefficients", "inverse_hinf_second_order", "psi", "row_terms",
            "sector_along"]

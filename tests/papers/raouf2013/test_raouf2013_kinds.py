@@ -107,6 +107,6 @@ def test_sector_experiment(hydra_context: None) -> None:
     s = sector_analysis(paper_cfg(), "sector").scalars
     assert s["harmonic_residual"] < 1e-10
     assert 0.5 < s["sector_ratio_max"] <= 1.0
-    assert_allclose(s["small_gain"], s["k_paper"] * s["hinf_G"], rtol=1e-12)
-    assert_allclose(s["small_gain"], 0.01589, rtol=2e-3)  # regression
-    assert sector_analysis(paper_cfg("model.zeta=[0.0,0.0]"), "sector").scalars["small_gain"] == float("inf")
+    assert_allclose(s["small_gain_margin"], s["inv_hinf_G"] / s["k_paper"], rtol=1e-12)
+    assert_allclose(s["small_gain_margin"], 1.0 / 0.015885, rtol=2e-3)  # regression
+    assert sector_analysis(paper_cfg("model.zeta=[0.0,0.0]"), "sector").scalars["small_gain_margin"] == 0.0

@@ -11,7 +11,8 @@ from numpy.testing import assert_allclose
 
 from repro.analysis.internal_dynamics import internal_matrix
 from repro.models.two_flexible_link import TwoFlexibleLink
-from repro.papers.raouf2013.sector import harmonic_coefficients, hinf_norm_second_order, psi, row_terms, sector_along
+from repro.papers.raouf2013.sector import (harmonic_coefficients, inverse_hinf_second_order, psi, row_terms,
+                                           sector_along)
 from repro.papers.raouf2013.time_varying import (DesiredJointMotion, PeriodicInternalDynamics,
                                                   desired_joint_motion, floquet_along, internal_matrix_along,
                                                   paper_matrix, periodic_internal_dynamics)
@@ -109,13 +110,13 @@ def test_psi_identity_and_sector() -> None:
     assert np.all(np.abs(direct) <= (abs(a) + abs(b)) * np.abs(y) + 1e-15)
 
 
-def test_hinf_norm_closed_form_against_a_frequency_sweep() -> None:
+def test_inverse_hinf_closed_form_against_a_frequency_sweep() -> None:
     gain, m, d, k = 2.7, 0.0156, 0.33, 536.0
     w = np.linspace(0.0, 400.0, 400001)
     sweep = np.max(np.abs(gain / (k - m * w**2 + 1j * d * w)))
-    assert_allclose(hinf_norm_second_order(gain, m, d, k), sweep, rtol=1e-6)
-    assert hinf_norm_second_order(gain, m, 0.0, k) == float("inf")
-    assert_allclose(hinf_norm_second_order(gain, m, 10.0, k), gain / k)  # overdamped: the static gain
+    assert_allclose(inverse_hinf_second_order(gain, m, d, k), 1.0 / sweep, rtol=1e-6)
+    assert inverse_hinf_second_order(gain, m, 0.0, k) == 0.0  # undamped resonance: sup |G| unbounded
+    assert_allclose(inverse_hinf_second_order(gain, m, 10.0, k), k / gain)  # overdamped: the static gain
 
 
 def test_sector_regression_along_the_triangle() -> None:
