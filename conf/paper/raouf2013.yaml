@@ -247,7 +247,7 @@ paper:
     sector:
       experiments: [sector]
       kind: sector_figure
-      title: "Prop. 4: the non-linearity psi, eqs. (47)-(52): harmonic coefficients a(t), b(t) and the sector gain along the motion"
+      title: "Prop. 4: psi of (47)-(52) along the motion, harmonic coefficients and sector gain k"
     alpha2_above:
       experiments: [alpha2_above]
       title: "alpha2 = 0.95 > alpha2_c: the loop diverges within 2 ms (time in s)"
