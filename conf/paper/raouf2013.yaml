@@ -58,10 +58,13 @@ paper:
         this law gives |Q'| = 0.54 (4/T), |Q''| = 1.56 (4/T)^2: the velocity axes need T in [1.1, 2.1),
         the acceleration axes T in [2.5, 3.5), so no single T fits both. Alternatives written from these
         axes before running them: T = 2 (two laps in fig. 5b's 4 s, fits the velocity axes) and T = 3
-        (fits the acceleration axes)
+        (fits the acceleration axes). Read instead as bounds only (peaks within +-2 and +-4, not above
+        half of them), the fastest time scale inside both axes is T = 4 sqrt(1.56/4) = 2.5 s (|Q'| = 0.86,
+        |Q''| = 3.99; issue 17, written from the axes before running it)
       alternatives:
         two_laps_in_4s: [trajectory.period=2.0]
         period_3s: [trajectory.period=3.0]
+        period_2p5s: [trajectory.period=2.5]
     gains:
       text: 'sec. 5, l. 1143-1145: "The controller''s parameters are chosen by using a trial and error method as follow: K_p1 = K_d1 = K_p2 = K_d2 ... 100 and 250" (scan: "1 1 2 2100 and 250.p d p dK K K K= = = =")'
       reading: "K_p1 = K_d1 = 100, K_p2 = K_d2 = 250 (the brief's reading)"
@@ -134,6 +137,12 @@ paper:
     closed_loop:
       kind: closed_loop
       description: whole closed loop linearised at rest at the first vertex, against each weight (check of props. 3-5)
+    floquet:
+      kind: floquet
+      description: "Floquet exponents of the time-varying internal dynamics A_f(t) along the periodic reference, against each weight (props. 4-5)"
+    sector:
+      kind: sector
+      description: "the non-linearity psi of prop. 4 along the motion, its sector bound (51)-(52), small-gain test with G of fig. 6a"
 
     alpha2_0p91:
       kind: simulate_unstable
@@ -168,12 +177,14 @@ paper:
       experiments: [nyquist, stability]
       kind: nyquist_eigenvalues
       paper_alpha_c: 0.92
+      paper_ylim: [0.0, 2500.0]
       title: "Fig. 6: stability of link 2, (a) Nyquist diagram, (b) eigenvalues against alpha2"
     fig7:
       experiments: [stability]
       kind: eigenvalues
       link: 1
       paper_alpha_c: 0.85
+      paper_ylim: [-500.0, 2000.0]
       title: "Fig. 7: stability of link 1, eigenvalues against alpha1"
     fig8:
       experiments: [fig8]
@@ -229,6 +240,14 @@ paper:
       experiments: [closed_loop]
       kind: closed_loop_figure
       title: "Closed-loop check of the critical weights: the whole 8-state loop linearised at rest"
+    floquet:
+      experiments: [floquet]
+      kind: floquet_figure
+      title: "Time-varying internal dynamics A_f(t) along the periodic triangle: Floquet against frozen time"
+    sector:
+      experiments: [sector]
+      kind: sector_figure
+      title: "Prop. 4: psi of (47)-(52) along the motion, harmonic coefficients and sector gain k"
     alpha2_above:
       experiments: [alpha2_above]
       title: "alpha2 = 0.95 > alpha2_c: the loop diverges within 2 ms (time in s)"

@@ -8,6 +8,10 @@ Runge-Kutta method can only follow with steps below ~0.1 ms: the paper config in
 * ``stability`` (eigenvalues of the linear internal dynamics against alpha for both links and the
   critical weights, figs. 6b, 7), ``nyquist_diagram`` (fig. 6a), ``closed_loop`` (the whole loop
   linearised against each weight): analyses, no simulation;
+* ``floquet`` (the Floquet exponents of the time-varying internal dynamics A_f(t) along the periodic
+  reference against each weight, beside the frozen-time eigenvalues: ``repro.papers.raouf2013.time_varying``);
+* ``sector`` (the non-linearity psi of prop. 4 along the motion, its sector bounds (51)-(52) and the
+  small-gain form of the circle criterion: ``repro.papers.raouf2013.sector``);
 * ``simulate_unstable`` (a closed-loop run that the paper implies must diverge: its status is what
   happened, ``diverged`` when it did, and the experiment declares ``expect: diverged``).
 """
@@ -24,12 +28,16 @@ from omegaconf import DictConfig
 
 from repro.analysis.internal_dynamics import (closed_loop_eigenvalues, critical_alpha,
                                               critical_alpha_coupled, first_unstable,
-                                              internal_eigenvalues, nyquist, singular_alpha)
+                                              internal_eigenvalues, nyquist, singular_alpha,
+                                              weighted_mass)
 from repro.controllers.output_redefinition import OutputRedefinition
 from repro.experiments import build, declare_closed_loop, required, run_closed_loop
 from repro.integrators.base import ProgressFn
 from repro.models.two_flexible_link import TwoFlexibleLink
 from repro.registry import Declared, experiment_kind
+from repro.papers.raouf2013.sector import inverse_hinf_second_order, psi, row_terms, sector_along
+from repro.papers.raouf2013.time_varying import (desired_joint_motion, floquet_along, paper_matrix,
+                                                  periodic_internal_dynamics)
 from repro.results import Result
 from repro.simulation import ClosedLoop
 from repro.trajectories.virtual_space import QuasiStaticReference
@@ -49,13 +57,23 @@ def _static(columns: list[str], scalars: list[str]) -> Any:
 
 
 _LINKS = (1, 2)
-_STABILITY_COLUMNS = ["alpha"] + [f"link{k}_eig{j}_{p}" for k in _LINKS for j in (1, 2) for p in ("re", "im")]
+_STABILITY_COLUMNS = (["alpha"] + [f"link{k}_eig{j}_{p}" for k in _LINKS for j in (1, 2) for p in ("re", "im")]
+                      + [f"link{k}_sqrt_k_over_m" for k in _LINKS])
 _STABILITY_SCALARS = ["q_eval"] + [f"alpha{k}_{s}" for k in _LINKS for s in (
     "c", "c_formula", "c_gap", "c_min_along", "c_max_along", "used", "c_coupled", "c_slope",
     "c_slope_min_along", "c_slope_max_along")]
 _NYQUIST_SCALARS = ["alpha2", "static_gain", "min_re", "max_re", "min_im", "expected_static_gain"]
 _CLOSED_COLUMNS = ["alpha"] + [f"link{k}_{c}_max_re" for k in _LINKS for c in ("hierarchical", "exact")]
 _CLOSED_SCALARS = ["alpha_used"] + [f"alpha{k}_c_closed_loop" for k in _LINKS]
+_FLOQUET_GRID = np.linspace(0.0, 1.8, 37)
+_FLOQUET_COLUMNS = ["alpha"] + [f"link{k}_{c}" for k in _LINKS for c in (
+    "floquet_max", "frozen_worst", "frozen_mean")]
+_FLOQUET_SCALARS = [f"alpha{k}_{c}" for k in _LINKS for c in (
+    "c_floquet", "used", "floquet_used", "floquet_sum_used", "mean_trace_used", "frozen_worst_used",
+    "frozen_mean_used", "delta_rel_max")] + ["floquet_max_used"]
+_SECTOR_COLUMNS = ["t", "a", "b", "k_t", "theta_d"]
+_SECTOR_SCALARS = ["alpha2", "k_paper", "k_tight", "inv_hinf_G", "small_gain_margin", "small_gain_margin_tight",
+                   "sector_ratio_max", "harmonic_residual", "K_f2"]
 _UNSTABLE_SCALARS = ("diverged", "t_diverged", "max_abs_q_f2", "growth_q_f2")
 
 
@@ -90,6 +108,9 @@ def stability(cfg: DictConfig, name: str, progress: ProgressFn | None = None) ->
         for j in range(2):
             data[f"link{link}_eig{j + 1}_re"] = ev[:, j].real
             data[f"link{link}_eig{j + 1}_im"] = ev[:, j].imag
+        # sqrt(K / |m~|) from the mass matrix alone (the modulus of a complex pair: |lambda|^2 = K / m~)
+        k_f = model.stiffness_matrix()[link + 1, link + 1]
+        data[f"link{link}_sqrt_k_over_m"] = np.sqrt(k_f / np.abs([weighted_mass(model, q0, link, a) for a in alphas]))
         a_c = critical_alpha(model, q0, link)
         formula = singular_alpha(model, q0, link)
         along = np.array([singular_alpha(model, qk, link) for qk in q_path])
@@ -171,6 +192,107 @@ def closed_loop(cfg: DictConfig, name: str, progress: ProgressFn | None = None) 
         if progress is not None:
             progress(float(link))
     return Result(name, pd.DataFrame(data), scalars, "ok", "", time.perf_counter() - start, 0.0)
+
+
+def _floquet_point(model: TwoFlexibleLink, motion: Any, link: int, alpha: float) -> tuple[float, float, float]:
+    """(largest Floquet exponent, worst and mean frozen-time max Re eigenvalue) of A_f(t) at one weight
+    [1/s]; +inf for all three where m~(t) changes sign along the motion (A_f(t) passes through the singular
+    weight of prop. 1, and the linear internal dynamics are not defined there)."""
+    dyn = periodic_internal_dynamics(model, motion, link, alpha)
+    f, r = (2, 0) if link == 1 else (3, 1)
+    masses = [model.mass_matrix(q) for q in motion.q]
+    m_t = np.array([M[f, f] - alpha * model.beta[link - 1] * M[f, r] for M in masses])
+    if m_t.min() <= 0.0 <= m_t.max():
+        return float("inf"), float("inf"), float("inf")
+    frozen = dyn.frozen_max_re()
+    try:
+        largest = floquet_along(dyn).largest
+    except (RuntimeError, ValueError, np.linalg.LinAlgError):
+        # a linear flow started at the identity leaves the floating-point range within one segment
+        # (0.1 s) only by growing: just above the singular weight, where an exponent is of order 1e4 1/s
+        largest = float("inf")
+    return largest, float(frozen.max()), float(np.mean(frozen[:-1]))
+
+
+@experiment_kind("floquet", declare=_static(_FLOQUET_COLUMNS, _FLOQUET_SCALARS))
+def floquet_analysis(cfg: DictConfig, name: str, progress: ProgressFn | None = None) -> Result:
+    """Floquet exponents of the time-varying internal dynamics A_f(t) (49), (58) along the periodic
+    reference, against each weight (the other at its configured value does not enter: each link's
+    internal dynamics hold the other link on its desired motion), beside the frozen-time eigenvalues
+    (worst instant and time mean), the critical weight from the Floquet exponents (bisection to 1e-4), and
+    at the configured weights: the exponents' sum against the mean trace (Liouville's formula, a numerics
+    check) and the largest relative size of Delta(t) = A_f(t) - A_f0 (53), (59) over the period."""
+    start = time.perf_counter()
+    model = build(cfg.model)
+    ref = QuasiStaticReference(model, build(cfg.trajectory), float(cfg.controller.dt_reference),
+                               int(cfg.controller.elbow))
+    motion = desired_joint_motion(ref, 800)
+    grid = _FLOQUET_GRID
+    data: dict[str, Any] = {"alpha": grid}
+    scalars: dict[str, Any] = {}
+    largest_used = []
+    for link in _LINKS:
+        points = [_floquet_point(model, motion, link, float(a)) for a in grid]
+        for j, col in enumerate(("floquet_max", "frozen_worst", "frozen_mean")):
+            data[f"link{link}_{col}"] = [p[j] for p in points]
+        scalars[f"alpha{link}_c_floquet"] = first_unstable(
+            lambda a: _floquet_point(model, motion, link, a)[0] > 0.0, grid, 1e-4, flags=[p[0] > 0.0 for p in points])
+        used = float(cfg.controller[f"alpha{link}"])
+        dyn = periodic_internal_dynamics(model, motion, link, used)
+        exps = floquet_along(dyn)
+        frozen = dyn.frozen_max_re()
+        A0 = paper_matrix(model, motion.q[0], link, used)
+        scalars.update({
+            f"alpha{link}_used": used, f"alpha{link}_floquet_used": exps.largest,
+            f"alpha{link}_floquet_sum_used": float(np.sum(exps.exponents)),
+            f"alpha{link}_mean_trace_used": dyn.mean_trace(),
+            f"alpha{link}_frozen_worst_used": float(frozen.max()),
+            f"alpha{link}_frozen_mean_used": float(np.mean(frozen[:-1])),
+            f"alpha{link}_delta_rel_max": float(max(np.linalg.norm(Ak - A0) for Ak in dyn.A) / np.linalg.norm(A0))})
+        largest_used.append(exps.largest)
+        if progress is not None:
+            progress(link / 2.0)
+    scalars["floquet_max_used"] = float(max(largest_used))
+    return Result(name, pd.DataFrame(data), scalars, "ok", "", time.perf_counter() - start, 0.0)
+
+
+@experiment_kind("sector", declare=_static(_SECTOR_COLUMNS, _SECTOR_SCALARS))
+def sector_analysis(cfg: DictConfig, name: str, progress: ProgressFn | None = None) -> Result:
+    """psi(t, y) of prop. 4 along the desired motion: the harmonic coefficients a(t), b(t) of (47)-(48),
+    the sector gain k of (52), 1 / sup |G(jw)| of the link-2 linear part at the configured alpha2 (start of
+    the motion, fig. 6a; 0 when G is unstable or undamped), the margin 1 / (k sup |G|) (> 1: the circle
+    criterion for the symmetric sector holds; finite where sup |G| is not, so that it survives storage), the largest
+    |psi| / (k |y|) over the motion and |y| <= 0.5 rad (<= 1 by (51)), and the largest residual of the
+    first-harmonic form of g at other angles (the structure (48) assumes)."""
+    start = time.perf_counter()
+    model = build(cfg.model)
+    ref = QuasiStaticReference(model, build(cfg.trajectory), float(cfg.controller.dt_reference),
+                               int(cfg.controller.elbow))
+    motion = desired_joint_motion(ref, 800)
+    sec = sector_along(model, motion.t, motion.q, motion.qd, motion.qdd)
+    k_t = np.abs(sec.a) + np.abs(sec.b)
+    y = np.linspace(-0.5, 0.5, 201)
+    y = y[y != 0.0]
+    ratio = max(float(np.max(np.abs(psi(a, b, th, y)) / (sec.k_paper * np.abs(y))))
+                for a, b, th in zip(sec.a, sec.b, sec.theta_d))
+    residual = 0.0
+    for k in range(0, len(motion.t), 40):
+        q, qd, qdd = motion.q[k], motion.qd[k], motion.qdd[k]
+        e = 0.5 * (row_terms(model, q, qd, qdd, float(q[3])) + row_terms(model, q, qd, qdd, float(q[3]) + np.pi))
+        for th in (0.3, 1.7, -2.5):
+            residual = max(residual, abs(row_terms(model, q, qd, qdd, th)
+                                         - (sec.a[k] * np.sin(th) + sec.b[k] * np.cos(th) + e)))
+    alpha2 = float(cfg.controller.alpha2)
+    m_t = weighted_mass(model, motion.q[0], 2, alpha2)
+    k_f, d_f = model.stiffness_matrix()[3, 3], model.damping_matrix()[3, 3]
+    inv_hinf = inverse_hinf_second_order(alpha2 * float(model.beta[1]), m_t, d_f, k_f) if m_t > 0 else 0.0
+    scalars = {"alpha2": alpha2, "k_paper": sec.k_paper, "k_tight": sec.k_tight, "inv_hinf_G": inv_hinf,
+               "small_gain_margin": inv_hinf / sec.k_paper, "small_gain_margin_tight": inv_hinf / sec.k_tight,
+               "sector_ratio_max": ratio, "harmonic_residual": residual, "K_f2": float(k_f)}
+    data = pd.DataFrame({"t": sec.t, "a": sec.a, "b": sec.b, "k_t": k_t, "theta_d": sec.theta_d})
+    if progress is not None:
+        progress(1.0)
+    return Result(name, data, scalars, "ok", "", time.perf_counter() - start, 0.0)
 
 
 def _declare_unstable(cfg: DictConfig) -> Declared:
