@@ -68,16 +68,16 @@ class Result:
                 "sim_s": round(self.sim_s, 6), "message": self.message}
 
 
-def _jsonable(value: Any) -> Any:
+def _jsonable(value: Any, finite_only: bool = True) -> Any:
     if isinstance(value, dict):
-        return {str(k): _jsonable(v) for k, v in value.items()}
+        return {str(k): _jsonable(v, finite_only) for k, v in value.items()}
     if isinstance(value, np.ndarray) and value.ndim == 0:
-        return _jsonable(value.item())
+        return _jsonable(value.item(), finite_only)
     if isinstance(value, (list, tuple, np.ndarray)):
-        return [_jsonable(v) for v in value]
+        return [_jsonable(v, finite_only) for v in value]
     if isinstance(value, (np.floating, float)):
         v = float(value)
-        return v if math.isfinite(v) else None
+        return v if math.isfinite(v) or not finite_only else None
     if isinstance(value, (np.integer,)):
         return int(value)
     if isinstance(value, (np.bool_,)):
@@ -85,9 +85,11 @@ def _jsonable(value: Any) -> Any:
     return value
 
 
-def to_json(value: Any) -> str:
-    """JSON text with numpy values converted and non-finite numbers as null."""
-    return json.dumps(_jsonable(value), indent=2, sort_keys=False) + "\n"
+def to_json(value: Any, finite_only: bool = True) -> str:
+    """JSON text with numpy values converted; non-finite numbers as null (standard JSON, what other tools
+    read), or with ``finite_only=False`` as Python's ``Infinity``/``NaN`` tokens, which read back as the same
+    floats (a Result's own scalars: a claim reading an infinite value must get it back from the cache)."""
+    return json.dumps(_jsonable(value, finite_only), indent=2, sort_keys=False) + "\n"
 
 
 #: how a results folder stores floats (10 significant digits); ``None``: the shortest text that reads back
@@ -101,7 +103,7 @@ def save_result(result: Result, folder: Path, float_format: str | None = RESULTS
     data_dir.mkdir(parents=True, exist_ok=True)
     result.data.to_csv(data_dir / f"{result.experiment}.csv", index=False, float_format=float_format)
     meta = {"experiment": result.experiment, "scalars": result.scalars, **result.summary()}
-    (data_dir / f"{result.experiment}.json").write_text(to_json(meta))
+    (data_dir / f"{result.experiment}.json").write_text(to_json(meta, finite_only=False))
 
 
 def load_result(folder: Path, experiment: str) -> Result | None:

@@ -60,13 +60,17 @@ def test_round_trip(tmp_path: Path, status: str) -> None:
     assert_allclose(back.sim_s, 1.99, rtol=0, atol=1e-6)
 
 
-def test_round_trip_non_finite_scalar_becomes_none(tmp_path: Path) -> None:
-    """A non-finite scalar is stored as null and read back as None."""
-    res = Result("e", pd.DataFrame({"t": [0.0, 1.0]}), {"bad": float("nan"), "big": np.inf})
+def test_round_trip_non_finite_scalars_read_back_as_the_same_floats(tmp_path: Path) -> None:
+    """A Result's non-finite scalars read back as the same floats (a claim reading an infinite value from
+    the cache must not get None); standard JSON (metrics.json) keeps null."""
+    res = Result("e", pd.DataFrame({"t": [0.0, 1.0]}), {"bad": float("nan"), "big": np.inf,
+                                                         "list": [1.0, -np.inf]})
     save_result(res, tmp_path)
     back = load_result(tmp_path, "e")
     assert back is not None
-    assert back.scalars == {"bad": None, "big": None}
+    assert np.isnan(back.scalars["bad"]) and back.scalars["big"] == np.inf
+    assert back.scalars["list"] == [1.0, -np.inf]
+    assert json.loads(to_json({"v": np.inf})) == {"v": None}
 
 
 def test_load_missing(tmp_path: Path) -> None:
