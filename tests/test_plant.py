@@ -67,3 +67,29 @@ def test_sizes_are_checked_against_the_model():
         PlantEffects(saturation=[1.0, 2.0, 3.0]).check_sizes(3, 2)
     with pytest.raises(ValueError, match="plant.coulomb needs 3"):
         PlantEffects(coulomb=[1.0]).check_sizes(3, 2)
+
+
+def _noisy_saturated_run(seed):
+    from repro.integrators.fixed_step import RK4
+    m = RTRobot()
+    c = AdaptiveCTCRC(m, Sinusoid(w_s=1.0, w_e=0.5), Lambda=(20.0, 20.0), Gamma=(1.0, 1.0, 1.0, 1.0))
+    # limits below the 30 N m this start from p^(0) = 0 asks, so that the saturation acts (fig. 16: 10, 50)
+    plant = PlantEffects(noise_std=0.001, noise_seed=seed, noise_dt=0.01, saturation=[10.0, 20.0])
+    loop = ClosedLoop(m, c, plant)
+    q0, qd0 = c.desired_state(0.0)
+    return RK4(dt=0.01).integrate(loop, loop.initial_state(0.0, q0, qd0), 0.0, 3.0)
+
+
+def test_closed_loop_with_noise_and_saturation_together_is_bounded_and_deterministic():
+    """Both fig. 16 effects in one loop (sampled at 10 ms, input held): the applied input stays within
+    the limits and reaches them, the run stays bounded, one seed gives one run and another seed another."""
+    a, b, other = _noisy_saturated_run(1), _noisy_saturated_run(1), _noisy_saturated_run(2)
+    assert a.status == "ok" and a.t_end == pytest.approx(3.0)
+    np.testing.assert_array_equal(a.x, b.x)
+    assert not np.array_equal(a.x, other.x)
+    assert np.all(np.abs(a.u) <= np.array([10.0, 20.0]) + 1e-12)
+    assert np.mean(np.abs(a.u[:, 1]) == 20.0) > 0.01  # the motor torque sits on its limit at times
+    traj = Sinusoid(w_s=1.0, w_e=0.5)
+    q_d = np.array([traj.joint(t, 0)[0] for t in a.t])
+    assert np.all(np.isfinite(a.x)) and np.max(np.abs(a.x[:, :2] - q_d)) < 0.1  # link errors bounded
+    assert np.max(np.abs(a.x[:, 7:11])) < 100.0  # estimates bounded

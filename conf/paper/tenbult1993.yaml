@@ -52,13 +52,16 @@ paper:
         fig. 4 (and 6, 8, 14, 16): the time axes of the e_r and u panels read "0 15 10 115 20" (0-20 s),
         those of the tracking-error and estimate panels "0 150" (0-50 s with a stray "1", or 0-15-0).
         Figs. 5, 7, 9, 11, 13 print "40 50" and are run for 50 s.
-      reading: "20 s for the runs without initial errors (figs. 4, 6, 8, 12, 14-17), 50 s for the large-initial-error runs and fig. 10"
+      reading: "50 s for figs. 4, 6, 8, 14, 16 (and fig. 16's noise-only and saturation-only splits), whose e_r and u panels are drawn over 0-20 s; 20 s for figs. 1, 3, 12, 15, 17; 50 s for the large-initial-error runs"
       why: >-
-        The readable "0 15 10 115 20" (0 5 10 15 20) of two panels was taken for the whole figure when the
-        experiments were written; the "0 150" of the other two panels is as readable as 0-50 s (the brief
-        and the review read it so). Declared, not re-chosen: both readings are defensible.
+        Read from all panels of each figure together (issue 16): the stray "1" of "0 15 10 115 20" (0 5 10
+        15 20) is the OCR's, so "0 150" is 0 50, and fig. 16's tracking-error panel prints a clean "0 50".
+        The e_r and u panels end at 20 s; the tracking-error and estimate panels at 50 s. The 20 s of the
+        first pass (the readable panels taken for the whole figure) is the alternative.
       alternatives:
-        panel_50s: [sim.duration=50.0]
+        # one override set for every experiment: it also cuts the 50 s large-initial-error runs to 20 s, so
+        # their 40-50 s claims are not evaluated under it (a side effect, NOTES.md)
+        panel_20s: [sim.duration=20.0]
     large_initial_errors:
       text: >-
         captions of figs. 5, 7, 9, 13: "e^T(0) = [4 2], e'^T(0) = [0 1]"; sec. 3.2: "e^T(0) = [SA 2A]"
@@ -150,8 +153,9 @@ paper:
                   controller.lambda_schedule=time_varying, controller.t_max=10.0, "controller.Lambda_max=[20.0,20.0]",
                   sim.initial=given, "sim.q0=[-3.0,-2.0,-2.0]", "sim.qd0=[0.5,0.0,0.0]"]
     fig4:
-      description: k = 10, no initial errors, p^(0) = 0, Lambda = 40, K_r = 20, Gamma = 10, tol 1e-4, direct, 20 s
+      description: k = 10, no initial errors, p^(0) = 0, Lambda = 40, K_r = 20, Gamma = 10, tol 1e-4, direct, 50 s (the error and estimate panels' 0-50 s; e_r and u drawn over 0-20 s)
       base: _continuous
+      overrides: [sim.duration=50.0]
     fig5:
       description: k = 10, e(0) = [4, 2], e'(0) = [0, 1], Lambda(t) (3.5) t_max = 10, Lambda_max = 20, tol 1e-3, 50 s
       base: _large_errors
@@ -164,21 +168,14 @@ paper:
       base: fig5
       overrides: [model.k=10000.0]
     fig8:
-      description: composite adaptation, Gamma = 1 (= 0.1 Gamma_direct), no initial errors, Lambda = 40, K_r = 20, 20 s
+      description: composite adaptation, Gamma = 1 (= 0.1 Gamma_direct), no initial errors, Lambda = 40, K_r = 20, 50 s
       base: _continuous
-      overrides: [controller.adaptation=composite, "controller.Gamma=[1.0,1.0,1.0,1.0]", integrator.method=LSODA]
+      overrides: [controller.adaptation=composite, "controller.Gamma=[1.0,1.0,1.0,1.0]", integrator.method=LSODA,
+                  sim.duration=50.0]
     fig9:
       description: composite adaptation, Gamma = 1, large initial errors, otherwise as fig5
       base: _large_errors
       overrides: [controller.adaptation=composite, "controller.Gamma=[1.0,1.0,1.0,1.0]", integrator.method=LSODA]
-    fig10_direct:
-      description: fig10, direct adaptation without initial errors (the fig4 settings) over 50 s
-      base: fig4
-      overrides: [sim.duration=50.0]
-    fig10_composite:
-      description: fig10, composite adaptation without initial errors (the fig8 settings) over 50 s
-      base: fig8
-      overrides: [sim.duration=50.0]
     fig12:
       description: weak differentiation a = 100, no initial errors, Lambda = 20, K_r = 20, Gamma = 10, 20 s
       base: fig12_analytical
@@ -192,8 +189,9 @@ paper:
       base: _large_errors
       overrides: [controller.derivatives=weak, controller.a_weak=100.0]
     fig14:
-      description: discrete time, input held over dt = 0.01 (ZOH), analytical derivatives, Lambda = 20, 20 s
+      description: discrete time, input held over dt = 0.01 (ZOH), analytical derivatives, Lambda = 20, 50 s
       base: _discrete
+      overrides: [sim.duration=50.0]
     fig15:
       description: discrete time plus Lagrange O(h^2) differentiation (C.7), k = 1000, Lambda = 10, K_r = 10, Gamma = 1, dt = 0.01
       base: _discrete
@@ -205,7 +203,8 @@ paper:
       # this reconstruction's seed-1 run diverges (NOTES.md, fig16: the unprojected gradient law winds up p^4
       # while the input saturates); declared, so that it is reported as such and the claims judge it
       expect: diverged
-      overrides: [plant.noise_std=0.001, plant.noise_seed=1, plant.noise_dt=0.01, "plant.saturation=[10.0,50.0]"]
+      overrides: [plant.noise_std=0.001, plant.noise_seed=1, plant.noise_dt=0.01, "plant.saturation=[10.0,50.0]",
+                  sim.duration=50.0]
     fig16_seed:
       description: fig16 with the noise realisation of seed {plant.noise_seed} (realisations 2-5 beside the run of record, seed 1)
       base: fig16
@@ -213,21 +212,29 @@ paper:
       grid: {plant.noise_seed: [2, 3, 4, 5]}
       id: "fig16_seed{plant.noise_seed}"
     fig16_noise:
-      description: fig16 with the measurement noise only (no saturation)
+      description: fig16 with the measurement noise only (no saturation), 50 s
       base: _discrete
-      overrides: [plant.noise_std=0.001, plant.noise_seed=1, plant.noise_dt=0.01]
+      overrides: [plant.noise_std=0.001, plant.noise_seed=1, plant.noise_dt=0.01, sim.duration=50.0]
     fig16_saturation:
-      description: fig16 with the actuator saturation only (no noise)
+      description: fig16 with the actuator saturation only (no noise), 50 s
       base: _discrete
-      overrides: ["plant.saturation=[10.0,50.0]"]
+      overrides: ["plant.saturation=[10.0,50.0]", sim.duration=50.0]
     fig17:
       description: Coulomb friction 0.5 sign(q') on each coordinate in the plant only, Lambda = 20, 20 s
       base: _continuous
       overrides: ["controller.Lambda=[20.0,20.0]", "plant.coulomb=[0.5,0.5,0.5]"]
     fig10_direct_gamma1:
       description: the direct law at the composite runs' Gamma = 1 (fig10 at equal gains; issue 16), no initial errors, 50 s
-      base: fig10_direct
+      base: fig4
       overrides: ["controller.Gamma=[1.0,1.0,1.0,1.0]"]
+    fig10_composite_gamma10:
+      description: the composite law at the direct runs' Gamma = 10 (fig10 at equal gains; issue 16), no initial errors, 50 s
+      base: fig8
+      overrides: ["controller.Gamma=[10.0,10.0,10.0,10.0]"]
+    fig11_composite_gamma10:
+      description: the composite law at Gamma = 10 with large initial errors (fig11 at equal gains; issue 16), 50 s
+      base: fig9
+      overrides: ["controller.Gamma=[10.0,10.0,10.0,10.0]"]
     fig11_direct_gamma1:
       description: the direct law at Gamma = 1 with large initial errors (fig11 at equal gains; issue 16), 50 s
       base: fig5
@@ -266,8 +273,8 @@ paper:
       title: "Fig. 4: k = 10, no initial tracking errors (direct adaptation)"
       panels:
         - {y: [e_s, e_e], ylabel: "Tracking error [m, rad]", paper_ylim: [-0.01, 0.01]}
-        - {y: [e_rs, e_re, e_ru], ylabel: "Reference velocity error [m/s, rad/s]", paper_ylim: [-0.15, 0.15]}
-        - {y: [u1, u2], ylabel: "Input F [N], M [N m]", paper_ylim: [-200.0, 200.0]}
+        - {y: [e_rs, e_re, e_ru], ylabel: "Reference velocity error [m/s, rad/s]", paper_ylim: [-0.5, 0.5], xlim: [0.0, 20.0]}
+        - {y: [u1, u2], ylabel: "Input F [N], M [N m]", paper_ylim: [-200.0, 200.0], xlim: [0.0, 20.0]}
         - {y: [p1_hat, p2_hat, p3_hat, p4_hat], ylabel: "Estimated parameters", paper_ylim: [-10.0, 20.0]}
     fig5:
       experiments: [fig5]
@@ -282,8 +289,8 @@ paper:
       title: "Fig. 6: k = 1e4, no initial tracking errors"
       panels:
         - {y: [e_s, e_e], ylabel: "Tracking error [m, rad]", paper_ylim: [-0.02, 0.02]}
-        - {y: [e_rs, e_re, e_ru], ylabel: "Reference velocity error [m/s, rad/s]", paper_ylim: [-0.5, 0.5]}
-        - {y: [u1, u2], ylabel: "Input F [N], M [N m]"}
+        - {y: [e_rs, e_re, e_ru], ylabel: "Reference velocity error [m/s, rad/s]", paper_ylim: [-0.5, 0.5], xlim: [0.0, 20.0]}
+        - {y: [u1, u2], ylabel: "Input F [N], M [N m]", xlim: [0.0, 20.0]}
         - {y: [p1_hat, p2_hat, p3_hat, p4_hat, p34_hat], ylabel: "Estimated parameters", paper_ylim: [-20.0, 50.0]}
     fig7:
       experiments: [fig7]
@@ -298,23 +305,33 @@ paper:
       title: "Fig. 8: composite adaptation (Gamma = 1), no initial tracking errors"
       panels:
         - {y: [e_s, e_e], ylabel: "Tracking error [m, rad]", paper_ylim: [-0.01, 0.01]}
-        - {y: [e_rs, e_re, e_ru], ylabel: "Reference velocity error [m/s, rad/s]", paper_ylim: [-0.5, 0.5]}
-        - {y: [u1, u2], ylabel: "Input F [N], M [N m]", paper_ylim: [-100.0, 100.0]}
+        - {y: [e_rs, e_re, e_ru], ylabel: "Reference velocity error [m/s, rad/s]", paper_ylim: [-0.5, 0.5], xlim: [0.0, 20.0]}
+        - {y: [u1, u2], ylabel: "Input F [N], M [N m]", paper_ylim: [-100.0, 100.0], xlim: [0.0, 20.0]}
         - {y: [p1_hat, p2_hat, p3_hat, p4_hat], ylabel: "Estimated parameters", paper_ylim: [-10.0, 20.0]}
     fig9:
       experiments: [fig9]
       title: "Fig. 9: composite adaptation (Gamma = 1), large initial tracking errors"
       panels: *panels5
     fig10:
-      experiments: [fig10_direct, fig10_composite]
+      experiments: [fig4, fig8]
       kind: compare_estimates
       labels: ["direct (Gamma = 10)", "composite (Gamma = 1)"]
-      title: "Fig. 10: parameter estimates, direct and composite adaptation, no initial errors"
+      title: "Fig. 10: parameter estimates, direct and composite adaptation, no initial errors (printed gains: gain-confounded)"
+    fig10_equal_gains:
+      experiments: [fig4, fig10_composite_gamma10, fig10_direct_gamma1, fig8]
+      kind: compare_estimates
+      labels: ["direct, Gamma = 10", "composite, Gamma = 10", "direct, Gamma = 1", "composite, Gamma = 1"]
+      title: "Fig. 10 at equal gains: direct and composite adaptation, each at Gamma = 10 and Gamma = 1, no initial errors"
     fig11:
       experiments: [fig5, fig9]
       kind: compare_estimates
       labels: ["direct (Gamma = 10)", "composite (Gamma = 1)"]
-      title: "Fig. 11: parameter estimates, direct and composite adaptation, large initial errors"
+      title: "Fig. 11: parameter estimates, direct and composite adaptation, large initial errors (printed gains: gain-confounded)"
+    fig11_equal_gains:
+      experiments: [fig5, fig11_composite_gamma10, fig11_direct_gamma1, fig9]
+      kind: compare_estimates
+      labels: ["direct, Gamma = 10", "composite, Gamma = 10", "direct, Gamma = 1", "composite, Gamma = 1"]
+      title: "Fig. 11 at equal gains: direct and composite adaptation, each at Gamma = 10 and Gamma = 1, large initial errors"
     fig12:
       experiments: [fig12]
       title: "Fig. 12: weak differentiation (a = 100), no initial tracking errors, Lambda = 20"
@@ -332,8 +349,8 @@ paper:
       title: "Fig. 14: discrete time (zero-order hold, dt = 0.01 s), analytical derivatives"
       panels:
         - {y: [e_s, e_e], ylabel: "Tracking error [m, rad]", paper_ylim: [-0.04, 0.04]}
-        - {y: [e_rs, e_re, e_ru], ylabel: "Reference velocity error [m/s, rad/s]"}
-        - {y: [u1, u2], ylabel: "Input F [N], M [N m]", paper_ylim: [-100.0, 100.0]}
+        - {y: [e_rs, e_re, e_ru], ylabel: "Reference velocity error [m/s, rad/s]", xlim: [0.0, 20.0]}
+        - {y: [u1, u2], ylabel: "Input F [N], M [N m]", paper_ylim: [-100.0, 100.0], xlim: [0.0, 20.0]}
         - {y: [p1_hat, p2_hat, p3_hat, p4_hat], ylabel: "Estimated parameters", paper_ylim: [-10.0, 20.0]}
     fig15:
       experiments: [fig15]
@@ -348,8 +365,8 @@ paper:
       title: "Fig. 16: measurement noise (V_w = 0.001) and actuator saturation (|F| <= 10, |M| <= 50)"
       panels:
         - {y: [e_s, e_e], ylabel: "Tracking error [m, rad]", paper_ylim: [-0.04, 0.04]}
-        - {y: [e_rs, e_re, e_ru], ylabel: "Reference velocity error [m/s, rad/s]", paper_ylim: [-2.0, 1.0]}
-        - {y: [u1, u2], ylabel: "Input F [N], M [N m]", paper_ylim: [-50.0, 50.0]}
+        - {y: [e_rs, e_re, e_ru], ylabel: "Reference velocity error [m/s, rad/s]", paper_ylim: [-2.0, 1.0], xlim: [0.0, 20.0]}
+        - {y: [u1, u2], ylabel: "Input F [N], M [N m]", paper_ylim: [-50.0, 50.0], xlim: [0.0, 20.0]}
         - {y: [p1_hat, p2_hat, p3_hat, p4_hat], ylabel: "Estimated parameters", paper_ylim: [-20.0, 40.0]}
     fig16_realisations:
       experiments: [fig16, fig16_seed]
@@ -362,8 +379,8 @@ paper:
       title: "Fig. 16 (split): measurement noise V_w = 0.001 only"
       panels: &panels16
         - {y: [e_s, e_e], ylabel: "Tracking error [m, rad]", paper_ylim: [-0.04, 0.04]}
-        - {y: [e_rs, e_re, e_ru], ylabel: "Reference velocity error [m/s, rad/s]", paper_ylim: [-2.0, 1.0]}
-        - {y: [u1, u2], ylabel: "Input F [N], M [N m]", paper_ylim: [-50.0, 50.0]}
+        - {y: [e_rs, e_re, e_ru], ylabel: "Reference velocity error [m/s, rad/s]", paper_ylim: [-2.0, 1.0], xlim: [0.0, 20.0]}
+        - {y: [u1, u2], ylabel: "Input F [N], M [N m]", paper_ylim: [-50.0, 50.0], xlim: [0.0, 20.0]}
         - {y: [p1_hat, p2_hat, p3_hat, p4_hat], ylabel: "Estimated parameters", paper_ylim: [-20.0, 40.0]}
     fig16_saturation:
       experiments: [fig16_saturation]

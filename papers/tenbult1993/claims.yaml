@@ -134,10 +134,10 @@
       why: "the direct law (2.19) at the printed composite gain Gamma = 1"
 - id: composite_smoother
   figure: fig10
-  experiments: [fig10_composite, fig10_direct, fig9, fig5]
+  experiments: [fig8, fig4, fig9, fig5]
   statement: "both figures (10 and 11) show that composite adaptation results in a smoother behaviour of the parameter vector"
   metric: max_estimate_variation_ratio
-  args: {pairs: [[fig10_composite, fig10_direct], [fig9, fig5]]}
+  args: {pairs: [[fig8, fig4], [fig9, fig5]]}
   paper: "< 1"
   unit: "-"
   tolerance: {range: [0.0, 1.0]}
@@ -149,10 +149,10 @@
       why: "the direct law (2.19) in the composite runs, at their printed gain Gamma = 1: is the smoothness the law's or the lower gain's (the text: 'could be ascribed to the lower adaptation gain')?"
 - id: composite_smoother_equal_gain
   figure: fig10
-  experiments: [fig10_composite, fig10_direct_gamma1, fig9, fig11_direct_gamma1]
+  experiments: [fig8, fig10_direct_gamma1, fig9, fig11_direct_gamma1]
   statement: "composite adaptation results in a smoother behaviour of the parameter vector (the law, not the gain: both laws at Gamma = 1)"
   metric: max_estimate_variation_ratio
-  args: {pairs: [[fig10_composite, fig10_direct_gamma1], [fig9, fig11_direct_gamma1]]}
+  args: {pairs: [[fig8, fig10_direct_gamma1], [fig9, fig11_direct_gamma1]]}
   paper: "< 1"
   unit: "-"
   tolerance: {range: [0.0, 0.99]}
@@ -164,15 +164,15 @@
       why: "the direct law in every run: then the pairs are the same law at the same gain, ratio 1"
 - id: composite_closer_to_true_no_initial_errors
   figure: fig10
-  experiments: [fig10_composite, fig10_direct]
-  statement: "composite adaptation gives faster parameter convergence (no initial errors): closer to the true parameters"
+  experiments: [fig8, fig4]
+  statement: "composite adaptation gives faster parameter convergence (no initial errors): closer to the true parameters, at the printed gains (gain-confounded)"
   metric: max_estimate_error_ratio
-  args: {numerator: fig10_composite, denominator: fig10_direct, "true": [3.0, 3.0, 15.0, 5.0], times: [10.0, 20.0, 30.0, 40.0, 50.0]}
+  args: {numerator: fig8, denominator: fig4, "true": [3.0, 3.0, 15.0, 5.0], times: [10.0, 20.0, 30.0, 40.0, 50.0]}
   paper: "< 1"
   unit: "-"
   tolerance: {range: [0.0, 1.0]}
   source: sec. 3.2.2, fig. 10
-  note: "the largest over t = 10, 20, 30, 40, 50 s (the ticks of fig. 10's 0-50 s panels) of ||p^(t) - p||, composite over direct (per time 0.85, 0.74, 0.65, 0.57, 0.49; was ||p^(50 s) - p|| alone, 0.487). Replaces composite_faster_no_initial_errors (time to within 5 % of the run's own final estimate: a self-referential measure that a run converging to the wrong value passes)"
+  note: "GAIN-CONFOUNDED: composite at Gamma = 1 against direct at Gamma = 10 (the printed gains; the law's own evidence is composite_converges_faster_equal_gain_10 and _1). The largest over t = 10, 20, 30, 40, 50 s (the ticks of fig. 10's 0-50 s panels) of ||p^(t) - p||, composite over direct (per time 0.85, 0.74, 0.65, 0.57, 0.49; was ||p^(50 s) - p|| alone, 0.487). Replaces composite_faster_no_initial_errors (time to within 5 % of the run's own final estimate: a self-referential measure that a run converging to the wrong value passes)"
   controls:
     - id: direct_law
       overrides: [controller.adaptation=direct]
@@ -180,18 +180,63 @@
 - id: composite_to_true_faster_large_errors
   figure: fig11
   experiments: [fig9, fig5]
-  statement: "composite adaptation gives faster parameter convergence (to the true parameters, large initial errors)"
+  statement: "composite adaptation gives faster parameter convergence (to the true parameters, large initial errors), at the printed gains (gain-confounded)"
   metric: max_estimate_error_ratio
   args: {numerator: fig9, denominator: fig5, "true": [3.0, 3.0, 15.0, 5.0], times: [10.0, 20.0, 30.0, 40.0, 50.0]}
   paper: "< 1"
   unit: "-"
   tolerance: {range: [0.0, 1.0]}
   source: sec. 3.2.2, fig. 11
-  note: "the largest over t = 10, 20, 30, 40, 50 s (the ticks of fig. 11's 0-50 s panels) of ||p^(t) - p||, composite over direct (issue 16: the parameter error at fixed times). Was the ratio of the settling times to within 5 % of p (1.96), which gives exactly 1.0, a pass, when neither run gets there (trajectory/half_amplitude, large_initial_errors/other_sign); before that, settling to the run's own final value (composite_faster_large_errors, self-referential, removed). Per time: 1.68, 2.07, 2.57, 1.58, 0.89 (composite closer only at 50 s, where the direct error fluctuates up): fails at the printed gains (Gamma_comp = 0.1 Gamma_direct); see assumption composite_gain for equal gains"
+  note: "GAIN-CONFOUNDED: composite at Gamma = 1 against direct at Gamma = 10 (the printed gains; the law's own evidence is composite_converges_faster_equal_gain_10 and _1). The largest over t = 10, 20, 30, 40, 50 s (the ticks of fig. 11's 0-50 s panels) of ||p^(t) - p||, composite over direct (issue 16: the parameter error at fixed times). Was the ratio of the settling times to within 5 % of p (1.96), which gives exactly 1.0, a pass, when neither run gets there (trajectory/half_amplitude, large_initial_errors/other_sign); before that, settling to the run's own final value (composite_faster_large_errors, self-referential, removed). Per time: 1.68, 2.07, 2.57, 1.58, 0.89 (composite closer only at 50 s, where the direct error fluctuates up): fails at the printed gains (Gamma_comp = 0.1 Gamma_direct); see assumption composite_gain for equal gains"
   controls:
     - id: direct_law
       overrides: [controller.adaptation=direct]
       why: "the direct law (2.19) in the composite run at its printed gain Gamma = 1"
+- id: composite_converges_faster_equal_gain_10
+  figure: fig10_equal_gains
+  experiments: [fig10_composite_gamma10, fig4, fig11_composite_gamma10, fig5]
+  statement: "composite adaptation gives faster parameter convergence than direct adaptation (the law, not the gain: both at Gamma = 10, figs. 10 and 11)"
+  metric: max_pairwise_estimate_error_ratio
+  args: {pairs: [[fig10_composite_gamma10, fig4], [fig11_composite_gamma10, fig5]], "true": [3.0, 3.0, 15.0, 5.0], times: [10.0, 20.0, 30.0, 40.0, 50.0]}
+  paper: "< 1"
+  unit: "-"
+  tolerance: {range: [0.0, 0.99]}
+  source: sec. 3.2.2, figs. 10 and 11
+  note: "issue 16: the composite law at the direct runs' Gamma = 10 (LSODA has none of the explicit integrator's trouble that made the paper lower it). The largest, over both figures' runs (no initial errors, large initial errors) and over t = 10, 20, 30, 40, 50 s (the panels' ticks), of ||p^(t) - p|| composite over direct; 'faster' read as at least 1 % smaller at every tick (equal laws give 1)"
+  controls:
+    - id: direct_law
+      overrides: [controller.adaptation=direct]
+      why: "the direct law in every run: each pair is then one law at one gain (ratio about 1)"
+- id: composite_converges_faster_equal_gain_1
+  figure: fig10_equal_gains
+  experiments: [fig8, fig10_direct_gamma1, fig9, fig11_direct_gamma1]
+  statement: "composite adaptation gives faster parameter convergence than direct adaptation (the law, not the gain: both at Gamma = 1, figs. 10 and 11)"
+  metric: max_pairwise_estimate_error_ratio
+  args: {pairs: [[fig8, fig10_direct_gamma1], [fig9, fig11_direct_gamma1]], "true": [3.0, 3.0, 15.0, 5.0], times: [10.0, 20.0, 30.0, 40.0, 50.0]}
+  paper: "< 1"
+  unit: "-"
+  tolerance: {range: [0.0, 0.99]}
+  source: sec. 3.2.2, figs. 10 and 11
+  note: "issue 16: the direct law at the composite runs' printed Gamma = 1. The largest, over both figures' runs and over t = 10, 20, 30, 40, 50 s, of ||p^(t) - p|| composite over direct; at least 1 % smaller at every tick"
+  controls:
+    - id: direct_law
+      overrides: [controller.adaptation=direct]
+      why: "the direct law in every run: each pair is then one law at one gain (ratio about 1)"
+- id: composite_smoother_equal_gain_10
+  figure: fig10_equal_gains
+  experiments: [fig10_composite_gamma10, fig4, fig11_composite_gamma10, fig5]
+  statement: "composite adaptation results in a smoother behaviour of the parameter vector (the law, not the gain: both laws at Gamma = 10)"
+  metric: max_estimate_variation_ratio
+  args: {pairs: [[fig10_composite_gamma10, fig4], [fig11_composite_gamma10, fig5]]}
+  paper: "< 1"
+  unit: "-"
+  tolerance: {range: [0.0, 0.99]}
+  source: sec. 3.2.2, figs. 10 and 11
+  note: "issue 16: as composite_smoother_equal_gain with both laws at Gamma = 10: the larger ratio of total variation of p^1..p^4 over 0-50 s, composite over direct, without and with large initial errors"
+  controls:
+    - id: direct_law
+      overrides: [controller.adaptation=direct]
+      why: "the direct law in every run: then the pairs are the same law at the same gain, ratio about 1"
 - id: weak_matches_analytical
   figure: fig12
   experiments: [fig12, fig12_analytical]
@@ -215,12 +260,12 @@
   experiments: [fig14, fig12_analytical]
   statement: "the effect of discontinuity (ZOH, dt = 0.01) results in a slight performance reduction"
   metric: ratio_of_max_abs
-  args: {numerator: fig14, denominator: fig12_analytical, signals: [e_s, e_e]}
+  args: {numerator: fig14, denominator: fig12_analytical, signals: [e_s, e_e], t_max: 20.0}
   paper: "slight: 1 .. 4"
   unit: "-"
   tolerance: {range: [1.0, 4.0]}
   source: sec. 3.2.4, fig. 14
-  note: "max |e| sampled over continuous, same gains, in [1, 4]: a reduction (> 1) that is slight (<= 4, the ratio of the printed error axes, fig. 14 0.04 over fig. 12 0.02 ... fig. 4 0.01). The lower bound 1 of the first reading is restored (it had been dropped after a run gave 0.98): the paper's slight reduction is not reproduced at dt = 0.01 on this trajectory"
+  note: "max |e| sampled over continuous, same gains, in [1, 4]: a reduction (> 1) that is slight (<= 4, the ratio of the printed error axes, fig. 14 0.04 over fig. 12 0.02 ... fig. 4 0.01), over the 0-20 s both runs share (fig. 14 now runs the 50 s of its error panel). The lower bound 1 of the first reading is restored (it had been dropped after a run gave 0.98): the paper's slight reduction is not reproduced at dt = 0.01 on this trajectory"
   controls:
     - id: dt_0_02
       overrides: [integrator.dt=0.02]

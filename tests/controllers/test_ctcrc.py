@@ -239,3 +239,54 @@ def test_fast_law_equals_the_previous_implementation(case):
     actual = np.concatenate([out["u"], out["z_dot"], [out["q_ur"], out["q_ur_dot"], out["q_ur_ddot"],
                                                        out["V"]]])
     np.testing.assert_allclose(actual, expected, rtol=1e-11, atol=1e-12)
+
+
+@pytest.mark.parametrize("adaptation", ["direct", "composite"])
+def test_lyapunov_equality_with_a_parameter_error(adaptation):
+    """V(t) - V(0) = -int_0^t (e_r' K_r e_r + [composite] e_p' e_p) dt along a 1.5 s run started with
+    p~(0) != 0 and link errors ((2.12) with (2.19) or (2.27)). The dissipation is integrated with the state,
+    and the prediction error e_p = Y p~ is formed by a second route: Y = W(q, q', q', q'') from the
+    model's regressor with the plant's accelerations for the applied input, not from the controller's
+    own estimation-model expressions."""
+    m = RTRobot()
+    p = m.parameters
+    kr = np.array([20.0, 20.0, 20.0])
+    c = AdaptiveCTCRC(m, Sinusoid(), p0=(3.6, 2.4, 16.0, 4.0), adaptation=adaptation,
+                      Gamma=(1.0, 1.0, 1.0, 1.0), K_r=tuple(kr))
+    loop = ClosedLoop(m, c)
+    q0, qd0 = c.desired_state(0.0)
+    q0[:2] += [0.02, -0.02]
+    z0 = c.initial_state(0.0, q0, qd0)
+    for _ in range(4):  # the motor on its reference q_ur, q_ur' (q_ur' depends on q_u)
+        s0 = c.signals(0.0, q0, qd0, z0)
+        q0[2], qd0[2] = s0["q_ur"], s0["q_ur_dot"]
+
+    def rate(t, x):
+        q, qd, z = x[:3], x[3:6], x[6:]
+        s = c.signals(t, q, qd, z)
+        e_r = np.array([s["e_rs"], s["e_re"], s["e_ru"]])
+        r = float(e_r @ (kr * e_r))
+        if adaptation == "composite":
+            qdd = m.accelerations(q, qd, c.evaluate(t, q, qd, z).u)
+            e_p = m.regressor(q, qd, qd, qdd) @ (z[1:5] - p)
+            r += float(e_p @ e_p)
+        return r
+
+    def f(t, y):
+        x = y[:-1]
+        return np.concatenate([loop.dynamics(t, x, loop.control(t, x)), [rate(t, x)]])
+
+    y0 = np.concatenate([q0, qd0, z0, [0.0]])
+    ts = np.linspace(0.0, 1.5, 16)
+    method = "LSODA" if adaptation == "composite" else "RK45"  # the composite motor row is stiff (NOTES)
+    sol = solve_ivp(f, (0.0, 1.5), y0, t_eval=ts, rtol=1e-8, atol=1e-10, method=method)
+    assert sol.success
+    V = np.array([c.signals(t, sol.y[:3, i], sol.y[3:6, i], sol.y[6:-1, i])["V"] for i, t in enumerate(ts)])
+    dissipated = sol.y[-1]
+    p_term = 0.5 * np.sum((np.asarray(c.p0) - p) ** 2)
+    assert p_term > 0.5 and p_term > 0.1 * V[0]  # the parameter error is a real part of V(0)
+    assert V[0] - V[-1] > 0.1 * V[0]
+    if adaptation == "composite":  # the e_p term is a real part of the dissipation
+        assert abs(rate(0.0, y0[:-1]) - float(np.array([s0["e_rs"], s0["e_re"], s0["e_ru"]]) @ (
+            kr * np.array([s0["e_rs"], s0["e_re"], s0["e_ru"]])))) > 1e-3
+    np.testing.assert_allclose(V - V[0], -dissipated, rtol=0, atol=1e-5 * V[0])

@@ -160,3 +160,13 @@ def max_estimate_error_ratio(results: Mapping[str, Result], numerator: Experimen
     numerator is closer to the true p at every one of them ("faster parameter convergence", sec. 3.2.2,
     read as the parameter error at the panels' ticks rather than at one instant)."""
     return max(estimate_error_ratio(results, numerator, denominator, true, t, signals) for t in times)
+
+
+@metric("max_pairwise_estimate_error_ratio")
+def max_pairwise_estimate_error_ratio(results: Mapping[str, Result], pairs: Sequence[Sequence[str]],
+                                      true: Sequence[float], times: Sequence[float],
+                                      signals: Signals = ("p1_hat", "p2_hat", "p3_hat", "p4_hat")) -> float:
+    """The largest of max_estimate_error_ratio over (numerator, denominator) pairs: < 1 when, in every
+    pair, the numerator's ||p^(t) - p|| is the smaller at every one of the fixed ``times`` (composite
+    over direct at equal gains in figs. 10 and 11, sec. 3.2.2: "faster parameter convergence")."""
+    return max(max_estimate_error_ratio(results, num, den, true, times, signals) for num, den in pairs)

@@ -84,3 +84,13 @@ def test_max_estimate_error_ratio_over_fixed_times():
     # ||p^(t) - p|| = ||p|| e^{-t/tau}: the ratio e^{-t/2} / e^{-t/4} = e^{-t/4} is largest at the first time
     assert max_estimate_error_ratio(res, "a", "b", true, [10.0, 20.0]) == pytest.approx(np.exp(-2.5), rel=1e-6)
     assert max_estimate_error_ratio(res, "b", "a", true, [10.0, 20.0]) == pytest.approx(np.exp(5.0), rel=1e-6)
+
+
+def test_max_pairwise_estimate_error_ratio_is_the_worst_pair_and_time():
+    from repro.papers.tenbult1993.metrics import max_pairwise_estimate_error_ratio
+    res = {"a": _res("a", 2.0), "b": _res("b", 4.0), "c": _res("c", 8.0)}
+    true = [3.0, 3.0, 15.0, 5.0]
+    # ratio e^{-t/tau_a + t/tau_b}: a/b gives e^{-t/4}, b/c gives e^{-t/8}; the worst is b/c at t = 10
+    got = max_pairwise_estimate_error_ratio(res, [["a", "b"], ["b", "c"]], true, [10.0, 20.0])
+    assert got == pytest.approx(np.exp(-10.0 / 8.0), rel=1e-6)
+    assert max_pairwise_estimate_error_ratio(res, [["a", "a"]], true, [10.0]) == pytest.approx(1.0)
