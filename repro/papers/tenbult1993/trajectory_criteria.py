@@ -93,7 +93,9 @@ def score(results: Mapping[str, Result], traj: Sinusoid, robot: RTRobot) -> list
     return out
 
 
-def rank_key(criteria: list[Criterion]) -> tuple[int, float]:
-    """The stated rule: fewest violated criteria, then the smallest sum of violations."""
+def rank_key(criteria: list[Criterion]) -> tuple[int, float, float]:
+    """The stated rule: fewest violated criteria, then the smallest sum of violations, then (between
+    candidates that meet every criterion) the strongest excitation of p1..p3."""
     bad = [c.violation for c in criteria if not c.met]
-    return len(bad), float(sum(bad))
+    strength = [c.value for c in criteria if c.name.startswith("excitation")]
+    return len(bad), float(sum(bad)), -max(strength, default=0.0)

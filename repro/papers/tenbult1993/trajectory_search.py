@@ -48,7 +48,7 @@ def candidate(a_s: float, w_s: float, a_e: float, w_e: float) -> list[str]:
     results = {e: _run(e, [*traj, f"sim.duration={PANEL_END}"]) for e in sorted({*E_R_RUNS, *INPUT_RUNS})}
     results[ESTIMATE_RUN] = _run(ESTIMATE_RUN, [*traj, "sim.duration=50.0"])
     crit = score(results, Sinusoid(A_s=a_s, w_s=w_s, A_e=a_e, w_e=w_e), RTRobot())
-    n_bad, total = rank_key(crit)
+    n_bad, total, _ = rank_key(crit)
     return [f"{a_s}", f"{w_s}", f"{a_e}", f"{w_e}", *(f"{c.value:.4g}" for c in crit), str(n_bad), f"{total:.4g}"]
 
 
