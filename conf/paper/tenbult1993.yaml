@@ -33,19 +33,23 @@ paper:
         dynamics. The desired trajectory for simulation purpose is: (3.3)"; the equation is lost in the
         scan. Ch. 4 (4.2) uses q_sd = A_t sin(w_t t), q_ed = A_r sin(w_r t) with A_t = 0.1, A_r = 0.2,
         w_t = 0.5, w_r = 0.1 on the hardware.
-      reading: "q_sd = 1 + 0.5 sin(t) [m], q_ed = 1.0 sin(t) [rad] (conf/trajectory/sinusoid.yaml)"
+      reading: "q_sd = 1 + 0.5 sin(0.7 t) [m], q_ed = 0.5 sin(0.7 t) [rad] (conf/trajectory/sinusoid.yaml)"
       why: >-
-        Not chosen by criteria written beforehand: the frequency was selected among w = 2, 1.5 and 1 rad/s
-        by fig. 4's tracking-error axis (max |e| 0.0148, 0.012, 0.006 against 0.01) and by the +-200 input
-        axis of fig. 4 (NOTES.md, "Desired trajectory"), so fig4_error_within_axis is a check. Against the
-        other printed axes, measured after the fact (NOTES.md): |M| peaks at 110 and 199 against the +-100
-        axes of figs. 12 and 8, e_ru starts at 1.05 against the +-0.5 axes of figs. 6, 8 and 12, and p^4
-        reaches 186 against fig. 16's estimate axis (40) with the saturation alone. A trajectory chosen by
-        those criteria first (issue 16) is not done yet; the alternatives are the candidates measured.
+        Chosen by criteria written (and committed) before the search and before any claim was read
+        (issue 16; repro/papers/tenbult1993/trajectory_criteria.py, NOTES.md "Desired trajectory"): e_r from
+        t = 0 within the printed +-0.5 of figs. 4, 6, 8, 12; |F|, |M| within the +-100 of figs. 8, 12, 14;
+        the saturated fig. 16 run's estimates within its -20..40 axis; the normalised information matrix
+        of p1..p3 on the desired motion with smallest eigenvalue >= 0.01 (q_s excursion enough to tell p1,
+        p2, p3 apart). Searched over A_s in {0.1, 0.25, 0.5} m, A_e in {0.25, 0.5, 1} rad, w in {0.5,
+        0.7, 1} rad/s (q_s and q_e alike) and the ch. 4 form; three candidates met every criterion (this
+        one, A_e = 1 at w = 0.7, and the ch. 4 form), and the stated tie-break (the stronger excitation:
+        0.067 against 0.036 and 0.056) took this one. The first pass's
+        w = 1, A_e = 1 (fitted to fig. 4's error axis) violates 7 of the 10 criteria.
       alternatives:
-        w2: [trajectory.w_s=2.0, trajectory.w_e=2.0]
-        half_amplitude: [trajectory.A_s=0.25, trajectory.A_e=0.5]
-        w07: [trajectory.w_s=0.7, trajectory.w_e=0.7]
+        first_pass: [trajectory.A_s=0.5, trajectory.w_s=1.0, trajectory.A_e=1.0, trajectory.w_e=1.0]
+        runner_up: [trajectory.A_s=0.5, trajectory.w_s=0.7, trajectory.A_e=1.0, trajectory.w_e=0.7]
+        half_amplitude_w1: [trajectory.A_s=0.25, trajectory.w_s=1.0, trajectory.A_e=0.5, trajectory.w_e=1.0]
+        w2: [trajectory.A_s=0.5, trajectory.w_s=2.0, trajectory.A_e=1.0, trajectory.w_e=2.0]
         ch4_form: [trajectory.A_s=0.1, trajectory.w_s=0.5, trajectory.A_e=0.2, trajectory.w_e=0.1]
     run_length:
       text: >-
