@@ -6,7 +6,6 @@
 - id: fig4_error_within_axis
   figure: fig4
   experiments: [fig4]
-  kind: check
   statement: "with e(0) = 0 and direct adaptation, the tracking errors stay within the fig. 4 axis (1e-2)"
   metric: max_abs
   args: {experiment: fig4, signals: [e_s, e_e]}
@@ -14,7 +13,14 @@
   unit: "m, rad"
   tolerance: {range: [0.001, 0.01]}
   source: sec. 3.2.1, fig. 4
-  note: "check, not evidence: the desired trajectory (assumption trajectory) was selected among w = 2, 1.5, 1 rad/s by this very axis (NOTES.md, 'Desired trajectory'). Norm of [e_s, e_e] over the whole run, two-sided to the order of magnitude of the axis"
+  note: "norm of [e_s, e_e] over the run (0-50 s, the panel's span), two-sided to the order of magnitude of the axis. A reproduction again (was a check): the trajectory is now chosen by criteria that do not read this axis (NOTES.md, 'Desired trajectory'); the first pass had selected it by this very axis"
+  controls:
+    - id: p0_true
+      overrides: ["controller.p0=[3.0,3.0,15.0,5.0]"]
+      why: "the caption's garbled 'Q(O)=Q' read as p^(0) = p (the true parameters) instead of p^(0) = 0"
+    - id: gamma_1
+      overrides: ["controller.Gamma=[1.0,1.0,1.0,1.0]"]
+      why: "the caption's 'r=10' read as Gamma = 1 (the composite runs' gain)"
 - id: fig6_error_within_axis
   figure: fig6
   experiments: [fig6]
