@@ -398,6 +398,13 @@ paper:
         - {y: [e_rs, e_re, e_ru], ylabel: "Reference velocity error [m/s, rad/s]", paper_ylim: [-1.0, 1.0]}
         - {y: [u1, u2], ylabel: "Input F [N], M [N m]", paper_ylim: [-100.0, 100.0]}
         - {y: [p1_hat, p2_hat, p3_hat, p4_hat], ylabel: "Estimated parameters"}
+    zoom_40_50:
+      experiments: [fig5, fig7, fig9, fig13]
+      kind: late_zoom
+      t_min: 40.0
+      t_max: 50.0
+      labels: ["fig. 5: k = 10, direct", "fig. 7: k = 1e4, direct", "fig. 9: composite", "fig. 13: weak differentiation a = 100"]
+      title: "Figs. 5, 7, 9, 13, the 40-50 s zoom panels: tracking errors after the transient (large initial errors)"
     sweep_k:
       experiments: [sweep_k]
       kind: sweep_k

@@ -2,6 +2,8 @@
 
 * :func:`compare_estimates` (figs. 10, 11) -- the parameter estimates of two runs (direct and composite
   adaptation) on one panel per parameter, with the true values dashed.
+* :func:`late_zoom` (figs. 5, 7, 9, 13) -- the tracking errors over the late window of the paper's zoom
+  panels (40-50 s), each run on its own scale.
 * :func:`sweep_k` (sec. 3.2.1) -- the range of the tracking errors after the transient, and the settled
   estimate of p3 + p4, against the spring constant k, one experiment per k.
 """
@@ -50,6 +52,41 @@ def compare_estimates(spec: Mapping[str, Any], results: Mapping[str, Result], pa
     for name in names:
         if not results[name].ok:
             notes.append(f"{name} is {results[name].status} at t = {results[name].sim_s:.3g} s")
+    save_figure(fig, spec, path)
+    return notes
+
+
+@figure_kind("late_zoom", reads=lambda spec: frozenset({"t", "e_s", "e_e"}))
+def late_zoom(spec: Mapping[str, Any], results: Mapping[str, Result], path: Any) -> list[str]:
+    """e_s and e_e of each experiment of ``spec["experiments"]`` over [``t_min``, ``t_max``] (the zoom
+    panels the paper prints beside figs. 5, 7, 9 and 13 read 40-50 s), one panel per run, on the data's
+    own scale (drawn over the whole run, a 1e-4 late error would be flat under the -5 .. 5 transient)."""
+    names = list(spec["experiments"])
+    labels = list(spec.get("labels", names))
+    t_min, t_max = float(spec.get("t_min", 40.0)), float(spec.get("t_max", 50.0))
+    cols = 2 if len(names) > 1 else 1
+    rows = int(np.ceil(len(names) / cols))
+    fig, axes = plt.subplots(rows, cols, figsize=(10.4, 3.2 * rows), squeeze=False)
+    notes: list[str] = []
+    for ax, name, label in zip(axes.flat, names, labels):
+        res = results[name]
+        t = res.data["t"].to_numpy()
+        if t[-1] < t_min:
+            notes.append(f"{name} ends at t = {t[-1]:.3g} s, before the zoom window")
+            continue
+        mask = window(res, t_min, t_max)
+        for sig in ("e_s", "e_e"):
+            ax.plot(t[mask], res.data[sig].to_numpy()[mask], lw=1.1, label=sig)
+        peak = float(np.max(np.hypot(res.data["e_s"].to_numpy()[mask], res.data["e_e"].to_numpy()[mask])))
+        notes.append(f"{name}: max |e| over {t_min:g}-{t_max:g} s = {peak:.3g}")
+        ax.set_title(label, fontsize=9)
+        ax.set_xlabel("Time [s]")
+        ax.set_ylabel("Tracking error [m, rad]")
+        ax.ticklabel_format(axis="y", style="sci", scilimits=(-2, 2))
+        ax.grid(True, alpha=0.3)
+        ax.legend(fontsize=7)
+    for ax in list(axes.flat)[len(names):]:
+        ax.set_visible(False)
     save_figure(fig, spec, path)
     return notes
 

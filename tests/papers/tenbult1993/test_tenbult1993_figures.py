@@ -7,7 +7,7 @@ from hydra import compose, initialize_config_dir
 
 from repro.config.schema import CONF_DIR, register
 from repro.experiments import simulate
-from repro.papers.tenbult1993.figures import compare_estimates, sweep_k, sweep_values
+from repro.papers.tenbult1993.figures import compare_estimates, late_zoom, sweep_k, sweep_values
 from repro.results import Result
 
 
@@ -84,3 +84,16 @@ def test_sweep_figure_reads_a_short_run_over_its_last_fifth(tmp_path):
     assert sweep_values(spec, {"a": short})[0]["t_from"] == pytest.approx(8.0)
     notes = sweep_k(spec, {"a": short}, tmp_path / "s.png")
     assert "last fifth" in notes[1] and (tmp_path / "s.png").stat().st_size > 0
+
+
+def test_late_zoom_reads_the_window_only(tmp_path):
+    t = np.linspace(0.0, 50.0, 2501)
+    big_then_small = np.where(t < 10.0, 4.0, 1e-4) * np.sin(t)
+    res = Result("a", pd.DataFrame({"t": t, "e_s": big_then_small, "e_e": 0.0 * t}), {}, "ok", "", 0.0, 50.0)
+    short = Result("b", pd.DataFrame({"t": t[:1001], "e_s": big_then_small[:1001], "e_e": 0.0 * t[:1001]}),
+                   {}, "ok", "", 0.0, 20.0)
+    notes = late_zoom({"experiments": ["a", "b"]}, {"a": res, "b": short}, tmp_path / "z.png")
+    assert (tmp_path / "z.png").stat().st_size > 0
+    peak = float(notes[0].rsplit("= ", 1)[1])
+    assert peak == pytest.approx(1e-4 * np.max(np.abs(np.sin(t[t >= 40.0]))), rel=1e-3)
+    assert "before the zoom window" in notes[1]
