@@ -204,9 +204,8 @@ paper:
     fig16:
       description: measurement noise V_w = 0.001 (seed 1) and saturation |F| <= 10 N, |M| <= 50 N m, Lambda = 20, ZOH at 0.01 s
       base: _discrete
-      # this reconstruction's seed-1 run diverges (NOTES.md, fig16: the unprojected gradient law winds up p^4
-      # while the input saturates); declared, so that it is reported as such and the claims judge it
-      expect: diverged
+      # on the first pass's trajectory (alternative trajectory/first_pass) this seed-1 run diverges at ~7.2 s
+      # (NOTES.md, fig16: p^4 winds up while M saturates); on the chosen trajectory it stays bounded
       overrides: [plant.noise_std=0.001, plant.noise_seed=1, plant.noise_dt=0.01, "plant.saturation=[10.0,50.0]",
                   sim.duration=50.0]
     fig16_seed:

@@ -49,7 +49,7 @@
   unit: kg m^2
   tolerance: {rel: 0.05}
   source: sec. 3.2.1, fig. 6
-  note: "mean of p^3 + p^4 over the last 5 s of the run (was: over 15-20 s, the same window for a 20 s run; the new metric follows the run length of assumption run_length). Fails at 20 s: not converged on the chosen slow trajectory (p^3 = 4.8); at 50 s (run_length/panel_50s) 17.9, still fails; on the w = 2 trajectory (trajectory/w2) 19.8, passes: depends on the trajectory"
+  note: "mean of p^3 + p^4 over the last 5 s of the run (45-50 s: fig. 6 now runs the 50 s of its estimate panel). Fails (9.5): on the chosen trajectory (0.7 rad/s, A_e = 0.5) the direct law has not identified p3 + p4 within 50 s (||p~(50 s)|| = 13.7 on fig. 4); the first pass's faster w = 2 gave 19.8. Depends on the excitation the lost trajectory (3.3) gave"
   controls:
     - id: gamma_1
       overrides: ["controller.Gamma=[1.0,1.0,1.0,1.0]"]
@@ -97,7 +97,7 @@
   unit: "m, rad"
   tolerance: {range: [1.0e-4, 1.0e-3]}
   source: sec. 3.2.1, figs. 5 and 7 (40-50 s zoom panels)
-  note: "max ||e|| over 40-50 s, the window of the zoom panels. Was [0, 0.01] (fig. 4's axis, ~35x the value). The zoom panels' axes are printed with their exponent lost (fig. 7: '10 x10-''); read as of order 1e-3 (the review's reading, 1e-3 and 2e-4), so [1e-4, 1e-3]"
+  note: "max ||e|| over 40-50 s, the window of the zoom panels (figure zoom_40_50). The zoom panels' axes are printed with their exponent lost (fig. 7: '10 x10-''); read as of order 1e-3 (the review's reading, 1e-3 and 2e-4), so [1e-4, 1e-3]. Fails on the chosen trajectory (2.1e-3, with p^ far from p at 50 s); passed on the first pass's trajectory (2.8e-4)"
   controls:
     - id: p0_true
       overrides: ["controller.p0=[3.0,3.0,15.0,5.0]"]
@@ -115,7 +115,7 @@
   unit: kg m^2
   tolerance: {rel: 0.05}
   source: sec. 3.2.1 (stated for fig. 6, k = 1e4; checked here at k = 10 and, in a sweep, per k)
-  note: "mean of p^3 + p^4 over the last 10 s (40-50 s), as before"
+  note: "mean of p^3 + p^4 over the last 10 s (40-50 s). Fails on the chosen trajectory (12.6: p3 + p4 not identified in 50 s by the slower, smaller motion); passed on the first pass's (19.4)"
   controls:
     - id: gamma_1
       overrides: ["controller.Gamma=[1.0,1.0,1.0,1.0]"]
@@ -130,7 +130,7 @@
   unit: "m, rad"
   tolerance: {range: [0.001, 0.01]}
   source: sec. 3.2.2, fig. 8
-  note: "max ||e|| over the run, two-sided to the order of magnitude of the axis (was [0, 0.01]). Fails by 7 %: the maximum (0.0107) is in the first second, while p^ moves from 0; after 5 s max |e| = 0.0049. Depends on the trajectory: passes on trajectory/half_amplitude (0.0043), w07 and ch4_form"
+  note: "max ||e|| over the run (0-50 s), two-sided to the order of magnitude of the axis. Passes on the chosen trajectory (0.0029); failed on the first pass's (0.0107 in the first second). The control direct_law passes too (the direct law at Gamma = 1 tracks as well): the claim is about the error bound, not the law"
   controls:
     - id: p0_true
       overrides: ["controller.p0=[3.0,3.0,15.0,5.0]"]
@@ -148,7 +148,7 @@
   unit: "-"
   tolerance: {range: [0.0, 1.0]}
   source: sec. 3.2.2, figs. 10 and 11
-  note: "the larger of the two ratios of total variation of p^1..p^4 over 0-50 s, composite (Gamma = 1) over direct (Gamma = 10), without (fig. 10: 0.90) and with large initial errors (fig. 11: 0.146). Merges composite_smoother_no_initial_errors and composite_smoother_large_errors (one sentence of the text, one claim). WEAK: at the printed gains the direct law at the composite's Gamma = 1 is smoother still (0.25 and 0.11), so this ratio cannot tell the law from the tenfold lower gain (the text's own caveat); the law's evidence is the composite_gain rows of the sensitivity (equal gains)"
+  note: "GAIN-CONFOUNDED (composite at Gamma = 1, direct at Gamma = 10). The larger of the two ratios of total variation of p^1..p^4 over 0-50 s, composite over direct, without (fig. 10) and with large initial errors (fig. 11). Fails on the chosen trajectory (1.56); passed on the first pass's (0.90). The law's own evidence is composite_smoother_equal_gain and _equal_gain_10"
   controls:
     - id: direct_law
       overrides: [controller.adaptation=direct]
@@ -163,7 +163,7 @@
   unit: "-"
   tolerance: {range: [0.0, 0.99]}
   source: sec. 3.2.2, figs. 10 and 11
-  note: "issue 16: composite_smoother compares the composite law at Gamma = 1 with the direct law at Gamma = 10 (gain-confounded, as the text itself says); here both laws run at Gamma = 1 (fig10_direct_gamma1, fig11_direct_gamma1). 'Smoother' read as at least 1 % less total variation of p^1..p^4 over 0-50 s (0.99: equal laws give exactly 1)"
+  note: "issue 16: both laws at Gamma = 1 (fig10_direct_gamma1, fig11_direct_gamma1). 'Smoother' read as at least 1 % less total variation of p^1..p^4 over 0-50 s (0.99: equal laws give exactly 1). Fails (3.2): at equal gain the composite estimates move more (they converge: composite_converges_faster_equal_gain_1), so the total variation counts convergence as roughness"
   controls:
     - id: direct_law
       overrides: [controller.adaptation=direct]
@@ -178,7 +178,7 @@
   unit: "-"
   tolerance: {range: [0.0, 1.0]}
   source: sec. 3.2.2, fig. 10
-  note: "GAIN-CONFOUNDED: composite at Gamma = 1 against direct at Gamma = 10 (the printed gains; the law's own evidence is composite_converges_faster_equal_gain_10 and _1). The largest over t = 10, 20, 30, 40, 50 s (the ticks of fig. 10's 0-50 s panels) of ||p^(t) - p||, composite over direct (per time 0.85, 0.74, 0.65, 0.57, 0.49; was ||p^(50 s) - p|| alone, 0.487). Replaces composite_faster_no_initial_errors (time to within 5 % of the run's own final estimate: a self-referential measure that a run converging to the wrong value passes)"
+  note: "GAIN-CONFOUNDED: composite at Gamma = 1 against direct at Gamma = 10 (the printed gains; the law's own evidence is composite_converges_faster_equal_gain_10 and _1). The largest over t = 10, 20, 30, 40, 50 s (the ticks of fig. 10's 0-50 s panels) of ||p^(t) - p||, composite over direct: 0.96 on the chosen trajectory (14.4/15.0 at 10 s ... 12.0/13.7 at 50 s)"
   controls:
     - id: direct_law
       overrides: [controller.adaptation=direct]
@@ -193,7 +193,7 @@
   unit: "-"
   tolerance: {range: [0.0, 1.0]}
   source: sec. 3.2.2, fig. 11
-  note: "GAIN-CONFOUNDED: composite at Gamma = 1 against direct at Gamma = 10 (the printed gains; the law's own evidence is composite_converges_faster_equal_gain_10 and _1). The largest over t = 10, 20, 30, 40, 50 s (the ticks of fig. 11's 0-50 s panels) of ||p^(t) - p||, composite over direct (issue 16: the parameter error at fixed times). Was the ratio of the settling times to within 5 % of p (1.96), which gives exactly 1.0, a pass, when neither run gets there (trajectory/half_amplitude, large_initial_errors/other_sign); before that, settling to the run's own final value (composite_faster_large_errors, self-referential, removed). Per time: 1.68, 2.07, 2.57, 1.58, 0.89 (composite closer only at 50 s, where the direct error fluctuates up): fails at the printed gains (Gamma_comp = 0.1 Gamma_direct); see assumption composite_gain for equal gains"
+  note: "GAIN-CONFOUNDED: composite at Gamma = 1 against direct at Gamma = 10 (the printed gains; the law's own evidence is composite_converges_faster_equal_gain_10 and _1). The largest over t = 10, 20, 30, 40, 50 s (fig. 11's ticks) of ||p^(t) - p||, composite over direct: 0.49 on the chosen trajectory (4.6/9.3 at 10 s ... 3.8/8.4 at 50 s); failed on the first pass's trajectory (2.57)"
   controls:
     - id: direct_law
       overrides: [controller.adaptation=direct]
@@ -238,7 +238,7 @@
   unit: "-"
   tolerance: {range: [0.0, 0.99]}
   source: sec. 3.2.2, figs. 10 and 11
-  note: "issue 16: as composite_smoother_equal_gain with both laws at Gamma = 10: the larger ratio of total variation of p^1..p^4 over 0-50 s, composite over direct, without and with large initial errors"
+  note: "issue 16: both laws at Gamma = 10. The larger ratio of total variation of p^1..p^4 over 0-50 s, composite over direct, without and with large initial errors. Fails (5.2): the composite estimates travel further because they converge (composite_converges_faster_equal_gain_10: ||p~|| 3.8 against 13.7 at 50 s); total variation does not tell smooth from fast"
   controls:
     - id: direct_law
       overrides: [controller.adaptation=direct]
@@ -271,7 +271,7 @@
   unit: "-"
   tolerance: {range: [1.0, 4.0]}
   source: sec. 3.2.4, fig. 14
-  note: "max |e| sampled over continuous, same gains, in [1, 4]: a reduction (> 1) that is slight (<= 4, the ratio of the printed error axes, fig. 14 0.04 over fig. 12 0.02 ... fig. 4 0.01), over the 0-20 s both runs share (fig. 14 now runs the 50 s of its error panel). The lower bound 1 of the first reading is restored (it had been dropped after a run gave 0.98): the paper's slight reduction is not reproduced at dt = 0.01 on this trajectory"
+  note: "max |e| sampled over continuous, same gains, in [1, 4]: a reduction (> 1) that is slight (<= 4, the ratio of the printed error axes, fig. 14 0.04 over fig. 12 0.02 ... fig. 4 0.01), over the 0-20 s both runs share (fig. 14 now runs the 50 s of its error panel). Passes on the chosen trajectory (1.010: a 1 % reduction) but WEAK: a 20 ms hold (control dt_0_02) passes too, so the bound [1, 4] does not tell the printed hold from twice it"
   controls:
     - id: dt_0_02
       overrides: [integrator.dt=0.02]
@@ -334,7 +334,7 @@
   unit: "m, rad"
   tolerance: {range: [0.004, 0.04]}
   source: sec. 3.2.5, fig. 16
-  note: "max ||e||, two-sided to the order of magnitude of the printed axis (was [0, 0.04])"
+  note: "max ||e|| over 0-50 s, two-sided to the order of magnitude of the printed axis. HOLLOW on the chosen trajectory: the limits |F| <= 10 N, |M| <= 50 N m are never reached (|F| <= 0.9 N, |M| <= 13.8 N m), so the run is the unsaturated loop; the saturation acts on the first pass's trajectory (alternative trajectory/first_pass)"
   controls:
     - id: p0_true
       overrides: ["controller.p0=[3.0,3.0,15.0,5.0]"]
@@ -352,7 +352,7 @@
   unit: "-"
   tolerance: {range: [4.0, 40.0]}
   source: sec. 3.2.5, fig. 16 (estimate panel)
-  note: "new (issue 16): the largest |p^_i| over the run against the printed estimate axis. Fails: the start from p^(0) = 0 holds M on its 50 N m limit in the first second and p^4 = Gamma_4 q_ur'' e_ru winds up to 186 at 0.64 s (true 5). Depends on the trajectory: passes on half_amplitude (7.4), w07 (4.9), ch4_form (4.9), where |M| needs less than the limit; with p^(0) = p (control p0_true) 15.0"
+  note: "the largest |p^_i| over the run (0-50 s) against the printed estimate axis. 4.35 on the chosen trajectory, but HOLLOW (weak): the saturation is never reached there (|M| <= 13.8 N m against 50); on the first pass's trajectory the start from p^(0) = 0 held M on its limit and p^4 wound up to 186"
   controls:
     - id: p0_true
       overrides: ["controller.p0=[3.0,3.0,15.0,5.0]"]
@@ -370,7 +370,7 @@
   unit: "-"
   tolerance: {range: [1.0, 1.0]}
   source: sec. 3.2.5, fig. 16
-  note: "fraction of five noise realisations (seeds 1-5, fixed before the runs as the first five) that run to the end with ||e|| <= 0.04. Merges noise_saturation_robust (the run of record, seed 1, one of the five: the same statement). Fails: seed 1 diverges at about 7.2 s; seeds 2-5 stay within the axis (max ||e|| about 0.02), but in every realisation p^4 is pumped to 150-230 at 0.64 s while M sits on its limit: marginal on this trajectory and reconstruction-sensitive, not evidence against the paper: every seed stays bounded on trajectory/half_amplitude, w07 and ch4_form (1.0), and with p^(0) = p (NOTES.md, fig. 16)"
+  note: "fraction of five noise realisations (seeds 1-5, fixed before the runs as the first five) that run to the end (50 s) with ||e|| <= 0.04. 1.0 on the chosen trajectory, but HOLLOW (weak): neither limit is reached (|F| <= 2.5 N, |M| <= 13.3 N m in the seed-1 run), so this is the noise claim again; on the first pass's trajectory seed 1 diverged at 7.2 s (NOTES.md, fig. 16)"
   controls:
     - id: p0_true
       overrides: ["controller.p0=[3.0,3.0,15.0,5.0]"]
@@ -388,7 +388,7 @@
   unit: "m, rad"
   tolerance: {range: [0.002, 0.02]}
   source: sec. 3.2.5, fig. 17
-  note: "new (issue 14: the fig. 17 claim that can fail): max ||e|| over the run against the printed axis +-0.02, two-sided to its order of magnitude. Depends on the run length: 0.0210 over 50 s (run_length/panel_50s, fails); and on the trajectory (w2: 0.032)"
+  note: "new (issue 14: the fig. 17 claim that can fail): max ||e|| over the run (20 s) against the printed axis +-0.02, two-sided to its order of magnitude. 0.0137 on the chosen trajectory"
   controls:
     - id: p0_true
       overrides: ["controller.p0=[3.0,3.0,15.0,5.0]"]
