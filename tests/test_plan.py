@@ -113,7 +113,7 @@ def test_tenbult_seed_and_k_runs_are_grids() -> None:
     assert grids["fig16_seed"] == ["fig16_seed2", "fig16_seed3", "fig16_seed4", "fig16_seed5"]
     assert grids["sweep_k"] == ["sweep_k10", "sweep_k100", "sweep_k1000", "sweep_k10000", "sweep_k100000"]
     assert "plant.noise_seed=3" in exps["fig16_seed3"].overrides
-    assert exps["fig16"].expect == "diverged" and exps["fig16_seed3"].expect == "ok"
+    assert exps["fig16"].expect == "ok" and exps["fig16_seed3"].expect == "ok"  # bounded on the chosen trajectory
 
 
 def test_partial_plan_judges_only_claims_whose_experiments_all_run() -> None:
