@@ -126,7 +126,10 @@ def execute_all(plans: Sequence[Plan], cache: ResultCache | None, jobs: int = 0,
         for j, other in todo[run.cache_key().value]:
             finished(j, other, Ran(_finish(other, res), reasons[(j, other.id)]))
 
-    first = [group[0] for group in todo.values()]
+    # the experiments and their controls of every plan first, the alternative readings after them: a run
+    # stopped part-way has every verdict's own runs, and the sensitivity matrix fills in from the cache
+    rank = {"experiment": 0, "control": 1, "alternative": 2}
+    first = sorted((group[0] for group in todo.values()), key=lambda item: rank.get(item[1].role, 3))
     workers = jobs_for(jobs, len(first))
     if workers <= 1:
         for i, run in first:
