@@ -34,11 +34,12 @@ def test_paper_composes_with_all_groups() -> None:
     """The default paper selects model, controller, integrator and trajectory, all buildable."""
     c = cfg("paper=veldpaus1996")
     assert c.paper.key == "veldpaus1996"
-    assert set(c.paper.experiments) == {"fig3", "fig4", "fig5", "fig6", "floquet", "fig7", "fig8",
-                                          "fig4_kp_x10"}
-    assert set(c.paper.figures) == {"fig3", "fig4", "fig5", "fig6", "floquet", "fig7", "fig8"}
+    assert set(c.paper.experiments) == {"fig3", "fig4", "fig5", "fig6", "floquet", "floquet_simulated", "fig7",
+                                          "fig7_projected", "fig8", "fig4_kp_x10"}
+    assert set(c.paper.figures) == {"fig3", "fig4", "fig5", "fig6", "floquet", "floquet_simulated", "fig7",
+                                      "fig7_projected", "fig8"}
     model = build(c.model)
-    assert model.k == pytest.approx(0.46)
+    assert model.k == pytest.approx(460.0)  # "0.46 N/mm" at the rims (NOTES.md sec. 3)
     assert build(c.integrator).dt == pytest.approx(0.01)
 
 
