@@ -40,9 +40,11 @@ def test_launcher_runs_and_gathers(tmp_path: Path, launcher: list[str]) -> None:
 
 def test_failed_job_does_not_stop_the_others(tmp_path: Path) -> None:
     """A job that diverges is listed with its reason, the others run, the sweep exits 3 (as a single
-    run whose experiment diverged)."""
+    run whose experiment diverged). (The torsional 4600 N/m with a raised gain: Euler at 100 Hz leaves the
+    state bound at 1.58 s; at 4600 N/m alone the rigid transverse runs away without leaving it.)"""
     out = subprocess.run([sys.executable, "-m", "repro.cli", "-m", "experiment=fig3",
-                          "model.k=0.46,4600", "sim.duration=2", f"hydra.sweep.dir={tmp_path}",
+                          "model.k=460,4600", "controller.K_P=[1000,1000,2]", "sim.duration=2",
+                          f"hydra.sweep.dir={tmp_path}",
                           "cache=false"], cwd=ROOT, capture_output=True, text=True, timeout=600)
     assert out.returncode == 3, out.stderr[-2000:]
     assert "job 1 experiment not ok: fig3 diverged" in out.stderr
