@@ -26,7 +26,7 @@ def test_whole_paper_short_horizon(tmp_path: Path) -> None:
     assert out.returncode in (0, 1), out.stderr  # 1: a claim failed on this short horizon
     folder = tmp_path / "veldpaus1996"
     metrics = json.loads((folder / "metrics.json").read_text())
-    figures = ["fig3", "fig4", "fig5", "fig6", "fig7", "fig8", "floquet"]
+    figures = ["fig3", "fig4", "fig5", "fig6", "fig7", "fig7_projected", "fig8", "floquet", "floquet_simulated"]
     assert sorted(metrics["figures"]) == sorted(figures)
     for fid in figures:
         assert (folder / "figures" / f"{fid}.png").stat().st_size > 10_000

@@ -41,7 +41,8 @@ controller:
   - 0.1
   elbow: 1
   reference_model: reduced
-  derivative_source: estimated
+  derivative_source: differentiator
+  differentiator_bandwidth: 600.0
 integrator:
   _target_: repro.integrators.AdaptiveRK
   dt: 0.01
@@ -57,7 +58,7 @@ trajectory:
   center:
   - 0.8
   - 1.0
-  phase: 0.0
+  phase: 0.228
 sim:
   duration: 10.0
   t0: 0.0
@@ -85,5 +86,5 @@ plant:
 overrides:
 - integrator=rk45
 - integrator.hold=false
-- controller.K_d=[0.1,0.1]
 - controller.reference_model=reduced
+- controller.gamma_g=500.0

@@ -32,7 +32,7 @@ controller:
   period: 100.0
   gamma_D: 0.1
   gamma_C: 0.1
-  gamma_g: 500.0
+  gamma_g: 2000.0
   gamma_h: 0.0001
   sigma: 0.001
   q_m: 1.0
@@ -41,7 +41,8 @@ controller:
   - 0.1
   elbow: 1
   reference_model: full
-  derivative_source: estimated
+  derivative_source: differentiator
+  differentiator_bandwidth: 600.0
 integrator:
   _target_: repro.integrators.AdaptiveRK
   dt: 0.01
@@ -57,7 +58,7 @@ trajectory:
   center:
   - 0.8
   - 1.0
-  phase: 0.0
+  phase: 0.228
 sim:
   duration: 10.0
   t0: 0.0

@@ -108,6 +108,8 @@ controller:
   - 5.0
   dcsv_weight: 100.0
   rho_margin: 0.25
+  polytope: task_simplex
+  n_nodes: 6
   cross_check: true
 integrator:
   _target_: repro.integrators.AdaptiveRK

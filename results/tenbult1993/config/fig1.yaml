@@ -51,10 +51,10 @@ integrator:
 trajectory:
   _target_: repro.trajectories.sinusoid.Sinusoid
   A_s: 0.5
-  w_s: 1.0
+  w_s: 0.7
   offset_s: 1.0
-  A_e: 1.0
-  w_e: 1.0
+  A_e: 0.5
+  w_e: 0.7
   offset_e: 0.0
 sim:
   duration: 20.0

@@ -48,13 +48,13 @@ integrator:
 trajectory:
   _target_: repro.trajectories.sinusoid.Sinusoid
   A_s: 0.5
-  w_s: 1.0
+  w_s: 0.7
   offset_s: 1.0
-  A_e: 1.0
-  w_e: 1.0
+  A_e: 0.5
+  w_e: 0.7
   offset_e: 0.0
 sim:
-  duration: 20.0
+  duration: 50.0
   t0: 0.0
   initial: desired
   q0: null
@@ -75,4 +75,4 @@ overrides:
 - integrator.hold=true
 - controller.Lambda=[20.0,20.0]
 - sim.initial=desired
-- sim.duration=20.0
+- sim.duration=50.0

@@ -51,13 +51,13 @@ integrator:
 trajectory:
   _target_: repro.trajectories.sinusoid.Sinusoid
   A_s: 0.5
-  w_s: 1.0
+  w_s: 0.7
   offset_s: 1.0
-  A_e: 1.0
-  w_e: 1.0
+  A_e: 0.5
+  w_e: 0.7
   offset_e: 0.0
 sim:
-  duration: 20.0
+  duration: 50.0
   t0: 0.0
   initial: desired
   q0: null
@@ -78,4 +78,4 @@ overrides:
 - integrator.rtol=1.0e-4
 - integrator.atol=1.0e-6
 - sim.initial=desired
-- sim.duration=20.0
+- sim.duration=50.0

@@ -8,12 +8,14 @@ model:
   r: 0.01
   J1: 0.0022
   J2: 0.000158
-  k: 0.46
+  k: 460.0
   w:
   - 30.0
   - 9.0
   - 20.0
   friction_smoothing: 0.05
+  kinematics: rigid
+  com_ratio: 1.0
 controller:
   _target_: repro.controllers.crctc.DirectCRCTC
   Lambda:
@@ -29,6 +31,7 @@ controller:
   - 1.0
   reference: online
   periodic_solver: nonlinear
+  periodic_law: least_squares
 integrator:
   _target_: repro.integrators.Euler
   dt: 0.01

@@ -28,7 +28,7 @@ controller:
   - 0.0
   - 0.0
   - 0.0
-  adaptation: direct
+  adaptation: composite
   lambda_schedule: constant
   Lambda_max:
   - 20.0
@@ -43,7 +43,7 @@ controller:
 integrator:
   _target_: repro.integrators.AdaptiveRK
   dt: 0.02
-  method: RK45
+  method: LSODA
   rtol: 0.0001
   atol: 1.0e-06
   hold: false
@@ -51,10 +51,10 @@ integrator:
 trajectory:
   _target_: repro.trajectories.sinusoid.Sinusoid
   A_s: 0.5
-  w_s: 1.0
+  w_s: 0.7
   offset_s: 1.0
-  A_e: 1.0
-  w_e: 1.0
+  A_e: 0.5
+  w_e: 0.7
   offset_e: 0.0
 sim:
   duration: 50.0
@@ -78,4 +78,7 @@ overrides:
 - integrator.rtol=1.0e-4
 - integrator.atol=1.0e-6
 - sim.initial=desired
+- controller.adaptation=composite
+- integrator.method=LSODA
 - sim.duration=50.0
+- controller.Gamma=[10.0,10.0,10.0,10.0]

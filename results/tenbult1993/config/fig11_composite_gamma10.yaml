@@ -19,17 +19,17 @@ controller:
   - 20.0
   - 20.0
   Gamma:
-  - 1.0
-  - 1.0
-  - 1.0
-  - 1.0
+  - 10.0
+  - 10.0
+  - 10.0
+  - 10.0
   p0:
   - 0.0
   - 0.0
   - 0.0
   - 0.0
   adaptation: composite
-  lambda_schedule: constant
+  lambda_schedule: time_varying
   Lambda_max:
   - 20.0
   - 20.0
@@ -44,24 +44,30 @@ integrator:
   _target_: repro.integrators.AdaptiveRK
   dt: 0.02
   method: LSODA
-  rtol: 0.0001
+  rtol: 0.001
   atol: 1.0e-06
   hold: false
   bound: 1000000.0
 trajectory:
   _target_: repro.trajectories.sinusoid.Sinusoid
   A_s: 0.5
-  w_s: 1.0
+  w_s: 0.7
   offset_s: 1.0
-  A_e: 1.0
-  w_e: 1.0
+  A_e: 0.5
+  w_e: 0.7
   offset_e: 0.0
 sim:
   duration: 50.0
   t0: 0.0
-  initial: desired
-  q0: null
-  qd0: null
+  initial: given
+  q0:
+  - -3.0
+  - -2.0
+  - -2.0
+  qd0:
+  - 0.5
+  - 0.0
+  - 0.0
   p0: null
   pd0: null
 plant:
@@ -75,10 +81,15 @@ plant:
 overrides:
 - integrator.hold=false
 - integrator.dt=0.02
-- integrator.rtol=1.0e-4
 - integrator.atol=1.0e-6
-- sim.initial=desired
-- controller.adaptation=composite
-- controller.Gamma=[1.0,1.0,1.0,1.0]
-- integrator.method=LSODA
+- integrator.rtol=1.0e-3
+- controller.lambda_schedule=time_varying
+- controller.t_max=10.0
+- controller.Lambda_max=[20.0,20.0]
+- sim.initial=given
+- sim.q0=[-3.0,-2.0,-2.0]
+- sim.qd0=[0.5,0.0,0.0]
 - sim.duration=50.0
+- controller.adaptation=composite
+- integrator.method=LSODA
+- controller.Gamma=[10.0,10.0,10.0,10.0]
