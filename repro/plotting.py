@@ -14,6 +14,7 @@ dotted lines where it is in view, and the figure's notes say so. A paper's own f
 
 from __future__ import annotations
 
+import io
 from contextvars import ContextVar
 from pathlib import Path
 from typing import Any, Callable, Iterable, Mapping
@@ -23,6 +24,7 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
+from PIL import Image  # noqa: E402
 
 from repro.registry import figure_kind  # noqa: E402
 from repro.results import Result  # noqa: E402
@@ -35,12 +37,29 @@ _LABELS = {"x": "x", "y": "y", "x_d": "x_d", "y_d": "y_d", "e_x": "e_x = x_d - x
 KEEP_FIGURES: ContextVar[dict[str, Any] | None] = ContextVar("KEEP_FIGURES", default=None)
 
 
+def write_png(fig: Any, path: Path, dpi: int = 110) -> None:
+    """Write ``fig`` as a PNG of at most 256 colours (line plots lose nothing visible; the committed
+    figures are a third of the size of matplotlib's true-colour PNGs). Deterministic: the same drawing
+    gives the same bytes. Pillow is matplotlib's own dependency."""
+    buffer = io.BytesIO()
+    fig.savefig(buffer, format="png", dpi=dpi)
+    buffer.seek(0)
+    quantize_png(buffer, path)
+
+
+def quantize_png(source: Any, path: Path) -> None:
+    """The PNG read from ``source`` (a path or a file object) with its colours reduced to a 256-colour
+    palette, written to ``path``."""
+    with Image.open(source) as image:
+        image.convert("RGB").quantize(256).save(path, format="PNG", optimize=True)
+
+
 def save_figure(fig: Any, spec: Mapping[str, Any], path: Path) -> None:
     """Title ``fig`` with the spec's ``title``, lay it out, write it to ``path`` (110 dpi) and close it
     (or hand it to the caller that asked to keep the figures): the common end of every figure kind."""
     fig.suptitle(spec.get("title", ""), fontsize=10)
     fig.tight_layout()
-    fig.savefig(path, dpi=110)
+    write_png(fig, path, dpi=110)
     kept = KEEP_FIGURES.get()
     if kept is None:
         plt.close(fig)

@@ -20,6 +20,7 @@ from matplotlib.colors import ListedColormap  # noqa: E402
 from repro.cache import canonical, code_digest  # noqa: E402
 from repro.figure_store import FigureStore  # noqa: E402
 from repro.plan import Plan  # noqa: E402
+from repro.plotting import write_png  # noqa: E402
 
 _CODE = {"pass": 2, "fail": 0, "not run": 1}
 
@@ -88,7 +89,7 @@ def write_sensitivity(plan: Plan, claims: Mapping[str, Mapping[str, Any]], folde
     ax.set_yticks(range(len(rows)), rows, fontsize=7)
     ax.set_title("claims under alternative readings (green pass, red fail, grey not evaluated)", fontsize=8)
     fig.tight_layout()
-    fig.savefig(dest, dpi=100)
+    write_png(fig, dest, dpi=100)
     plt.close(fig)
     if figures is not None:
         figures.put(key, dest, [])

@@ -32,6 +32,7 @@ from omegaconf import DictConfig  # noqa: E402
 
 from repro.errors import (EXIT_BAD_INPUT, EXIT_CLAIMS_DIFFER, EXIT_EXPERIMENT_FAILED,  # noqa: E402
                           EXIT_INTERNAL, EXIT_OK, STATUS)
+from repro.plotting import write_png  # noqa: E402
 
 
 RESULTS_POINTER = "results_dir.txt"  # in each job folder: where the job wrote its results
@@ -167,7 +168,7 @@ def _plot(table: pd.DataFrame, x: str, claims: list[str], path: Path) -> None:
     for ax in list(axes.flat)[len(claims):]:
         ax.set_visible(False)
     fig.tight_layout()
-    fig.savefig(path, dpi=100)
+    write_png(fig, path, dpi=100)
     plt.close(fig)
 
 

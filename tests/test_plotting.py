@@ -41,3 +41,26 @@ def test_flat_data_get_their_own_scale_and_a_note() -> None:
     lim, notes = limits(values, (-40.0, 40.0))
     assert lim[1] - lim[0] < 3.0
     assert len(notes) == 1 and "[-40, 40]" in notes[0]
+
+
+def test_png_is_a_deterministic_palette_image_of_the_drawing(tmp_path) -> None:  # noqa: ANN001
+    """write_png gives the same bytes for the same drawing, at most 256 colours, and what quantize_png
+    makes of matplotlib's own PNG of it (so committed figures can be reduced without a rerun)."""
+    import matplotlib.pyplot as plt
+    from PIL import Image
+
+    from repro.plotting import quantize_png, write_png
+
+    fig, ax = plt.subplots()
+    ax.plot([0.0, 1.0, 2.0], [0.0, 1.0, 0.0], label="a")
+    ax.legend()
+    write_png(fig, tmp_path / "a.png")
+    write_png(fig, tmp_path / "b.png")
+    fig.savefig(tmp_path / "full.png", dpi=110)
+    plt.close(fig)
+    quantize_png(tmp_path / "full.png", tmp_path / "c.png")
+    a = (tmp_path / "a.png").read_bytes()
+    assert a == (tmp_path / "b.png").read_bytes() == (tmp_path / "c.png").read_bytes()
+    with Image.open(tmp_path / "a.png") as image:
+        assert image.mode == "P" and len(image.getcolors(256) or []) <= 256
+        assert image.size == Image.open(tmp_path / "full.png").size

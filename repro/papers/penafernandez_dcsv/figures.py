@@ -13,7 +13,7 @@ import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
 from repro.papers.penafernandez_dcsv.metrics import printed_violation_series  # noqa: E402
-from repro.plotting import save_figure  # noqa: E402
+from repro.plotting import save_figure, write_png  # noqa: E402
 from repro.registry import figure_kind  # noqa: E402
 from repro.results import Result  # noqa: E402
 
@@ -141,6 +141,6 @@ def stick_figures(spec: Mapping[str, Any], results: Mapping[str, Result], path: 
         ax.tick_params(labelsize=5)
     fig.suptitle(spec.get("title", ""), fontsize=9)
     fig.tight_layout()
-    fig.savefig(path, dpi=110)
+    write_png(fig, path, dpi=110)
     plt.close(fig)
     return notes + ([] if res.ok else [f"the run is {res.status} at t = {res.sim_s:.3g} s"])
