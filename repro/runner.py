@@ -21,7 +21,7 @@ from typing import Callable, Sequence
 import pandas as pd
 from omegaconf import OmegaConf
 
-from repro.cache import CacheKey, ResultCache
+from repro.cache import ResultCache
 from repro.plan import Plan, Run
 from repro.registry import get_experiment_kind
 from repro.results import Result
