@@ -68,6 +68,12 @@ def _dependency_versions() -> tuple[tuple[str, str], ...]:
     return tuple(versions)
 
 
+@lru_cache(maxsize=1)
+def dependencies_digest() -> str:
+    """The dependency part of a content address (:func:`dependency_versions` digested, once per process)."""
+    return _digest(canonical(dependency_versions()))
+
+
 @dataclass(frozen=True)
 class CacheKey:
     """The three parts of a key and the key itself."""
@@ -87,7 +93,7 @@ class CacheKey:
         """The key of an experiment's resolved config (as plain data)."""
         return CacheKey(_digest(canonical({"experiment": experiment, "config": config})),
                         code if code is not None else code_digest(),
-                        _digest(canonical(versions if versions is not None else dependency_versions())))
+                        _digest(canonical(versions)) if versions is not None else dependencies_digest())
 
 
 @dataclass(frozen=True)
@@ -165,6 +171,7 @@ class ResultCache:
     def __init__(self, root: Path) -> None:
         self.root = Path(root)
         self._warned: set[str] = set()
+        self._seen: dict[str, Any] | None = None  # index.json as this process last read or wrote it
 
     def _warn_once(self, what: str, exc: BaseException) -> None:
         if what not in self._warned:
@@ -182,6 +189,14 @@ class ResultCache:
         except (OSError, ValueError):
             return {}
         return data if isinstance(data, dict) else {}
+
+    def holds(self, key: CacheKey) -> bool:
+        """Whether an entry of ``key`` is stored (its manifest is there; not read or verified: that is
+        :meth:`get`'s, when the Result is needed)."""
+        try:
+            return (self._entry(key) / MANIFEST).is_file()
+        except OSError:
+            return False
 
     def get(self, scope: str, key: CacheKey) -> Lookup:
         """The stored Result of ``key`` (``scope`` names the experiment, e.g. ``paper/fig3``)."""
@@ -274,13 +289,16 @@ class ResultCache:
         """Record the key parts of ``scope``'s latest run (on hits too, so a later miss says what
         changed since the Result in use); a failure is a warning."""
         parts = {"config": key.config, "code": key.code, "dependencies": key.dependencies}
-        if self._index().get(scope) == parts:
+        if self._seen is None:
+            self._seen = self._index()  # read once: a warm run has ~1000 hits
+        if self._seen.get(scope) == parts:
             return
         try:
             self.root.mkdir(parents=True, exist_ok=True)
             with FileLock(self.root / ".index.lock"):
                 index = self._index()
                 index[scope] = parts
+                self._seen = index
                 name = self.root / f".index-{os.getpid()}-{secrets.token_hex(4)}"
                 try:
                     with open(name, "x") as fh:  # the umask's permissions (mkstemp's are 0600)

@@ -24,7 +24,7 @@ from hydra import compose
 from hydra.core.hydra_config import HydraConfig
 from hydra.errors import HydraException
 from hydra.types import RunMode
-from omegaconf import DictConfig, open_dict
+from omegaconf import DictConfig, OmegaConf, open_dict
 from omegaconf.errors import OmegaConfBaseException
 
 from repro import report
@@ -33,7 +33,9 @@ from repro.config.schema import register
 from repro.errors import EXIT_BAD_INPUT, EXIT_INTERNAL, EXIT_INTERRUPTED, EXIT_OK, UserError, describe
 from repro.figure_store import FigureStore
 from repro.plan import Plan, make_plan
+from repro.plan_memo import PlanMemo
 from repro.preflight import check_overrides, check_writable, hydra_message, overrides_of
+from repro.report_stamp import ReportStamps
 from repro.results import Result
 from repro.runner import DoneFn, Ran, execute, execute_all
 from repro.sweep import RESULTS_POINTER, write_job_status
@@ -85,38 +87,93 @@ def _done(progress: Progress) -> DoneFn:
     return done
 
 
+def _command(task: list[str]) -> str:
+    return "repro " + " ".join(shlex.quote(o) for o in task)
+
+
 def _report(cfg: DictConfig, task: list[str], planned: Plan, ran: Mapping[str, Ran]) -> report.Outcome:
     """Write one paper's results folder and say what it holds."""
-    command = "repro " + " ".join(shlex.quote(o) for o in task)
     outcome = report.write(planned, {k: v.result for k, v in ran.items()},
-                           {k: v.source for k, v in ran.items()}, Path(str(cfg.results_dir)), command,
+                           {k: v.source for k, v in ran.items()}, Path(str(cfg.results_dir)), _command(task),
                            FigureStore.beside(Path(str(cfg.cache_dir))) if cfg.cache else None)
     drawn = len(planned.figures) - len(outcome.figures_reused) - len(outcome.figures_failed)
     _log(f"figures: {drawn} drawn, {len(outcome.figures_reused)} unchanged (taken from the figure store)")
     _log(f"wrote {outcome.folder}/REPORT.md; claims: {report.summary_line(outcome.counts)}")
+    _say_outcome(outcome)
+    return outcome
+
+
+def _say_outcome(outcome: report.Outcome) -> None:
     if outcome.claims_failed:
         _log(f"failing claims: {', '.join(outcome.claims_failed)} (causes in the report)")
     if outcome.experiments_not_ok:
         _log(f"experiments not as declared: {', '.join(outcome.experiments_not_ok)}")
     if outcome.figures_failed:
         _log(f"figures not drawn: {', '.join(outcome.figures_failed)} (errors in the report)")
+
+
+def _stamps(cfg: DictConfig) -> tuple[ResultCache, ReportStamps] | None:
+    if not cfg.cache:
+        return None
+    return ResultCache(Path(str(cfg.cache_dir))), ReportStamps(Path(str(cfg.cache_dir)))
+
+
+def _unchanged(cfg: DictConfig, task: list[str], planned: Plan) -> report.Outcome | None:
+    """The outcome of the paper's folder when it is current (:mod:`repro.report_stamp`), else None."""
+    stores = _stamps(cfg)
+    if stores is None:
+        return None
+    folder = Path(str(cfg.results_dir)) / planned.key
+    stamp = stores[1].current(planned, _command(task), stores[0], folder)
+    if stamp is None:
+        return None
+    outcome = report.outcome_of(folder, stamp.outcome)
+    if outcome is None:
+        return None
+    _log(f"{folder}/: unchanged (every input and Result as when it was written; nothing read or redrawn); "
+         f"claims: {report.summary_line(outcome.counts)}")
+    _say_outcome(outcome)
     return outcome
 
 
+def _stamp(cfg: DictConfig, task: list[str], planned: Plan, outcome: report.Outcome) -> None:
+    stores = _stamps(cfg)
+    if stores is not None:
+        stores[1].record(planned, _command(task), stores[0], outcome.folder, report.outcome_record(outcome, planned.figures))
+
+
 def run_paper(cfg: DictConfig, task: list[str]) -> report.Outcome:
-    """Plan (every check), run (or take from the cache) and report one paper."""
+    """Plan (every check), run (or take from the cache) and report one paper; a folder that is current
+    is left as it is."""
     planned = make_plan(cfg, task)
     _announce(planned)
+    unchanged = _unchanged(cfg, task, planned)
+    if unchanged is not None:
+        return unchanged
     cache = ResultCache(Path(str(cfg.cache_dir))) if cfg.cache else None
     progress = Progress()
     ran = execute(planned, cache, int(cfg.jobs), progress, _done(progress))
     progress.clear()
-    return _report(cfg, task, planned, ran)
+    outcome = _report(cfg, task, planned, ran)
+    _stamp(cfg, task, planned, outcome)
+    return outcome
+
+
+def _paper_config(cfg: DictConfig, overrides: list[str]) -> DictConfig:
+    """The composed config of one paper of ``paper=all`` (from the plan memo when it holds it)."""
+    def composed(o: list[str]) -> dict:
+        data = OmegaConf.to_container(compose(config_name="config", overrides=o), resolve=True)
+        assert isinstance(data, dict)
+        return data
+    if not cfg.cache:
+        return compose(config_name="config", overrides=overrides)
+    return OmegaConf.create(PlanMemo(Path(str(cfg.cache_dir))).top_config(overrides, composed))
 
 
 def run_all(cfg: DictConfig, task: list[str]) -> int:
     """Every paper: all of them planned first (every check of every paper before any work), their runs
-    in one pool of workers, then each paper's report and results/README.md; the worst exit status."""
+    in one pool of workers, then each paper's report and results/README.md; the worst exit status.
+    Folders that are current are left as they are."""
     if cfg.experiment is not None:
         raise UserError("experiment= names an experiment of one paper; use it with paper=<key>")
     keep = [o for o in task if not o.startswith("paper=")]
@@ -124,18 +181,27 @@ def run_all(cfg: DictConfig, task: list[str]) -> int:
                 f"cache_dir={cfg.cache_dir}", f"sensitivity={str(bool(cfg.sensitivity)).lower()}",
                 f"jobs={int(cfg.jobs)}", f"max_samples={int(cfg.max_samples)}"]
     plans, tasks, cfgs = [], [], []
+    codes: list[int] = []
     for key in papers():
-        paper_cfg = compose(config_name="config", overrides=[f"paper={key}", *keep, *settings])
+        paper_cfg = _paper_config(cfg, [f"paper={key}", *keep, *settings])
         paper_task = [f"paper={key}", *keep]
-        plans.append(make_plan(paper_cfg, paper_task))
+        planned = make_plan(paper_cfg, paper_task)
+        _announce(planned)
+        unchanged = _unchanged(paper_cfg, paper_task, planned)
+        if unchanged is not None:
+            codes.append(unchanged.exit_code)
+            continue
+        plans.append(planned)
         tasks.append(paper_task)
         cfgs.append(paper_cfg)
-        _announce(plans[-1])
     cache = ResultCache(Path(str(cfg.cache_dir))) if cfg.cache else None
     progress = Progress()
-    ran = execute_all(plans, cache, int(cfg.jobs), progress, _done(progress))
+    ran = execute_all(plans, cache, int(cfg.jobs), progress, _done(progress)) if plans else []
     progress.clear()
-    codes = [_report(c, t, p, r).exit_code for c, t, p, r in zip(cfgs, tasks, plans, ran)]
+    for c, t, p, r in zip(cfgs, tasks, plans, ran):
+        outcome = _report(c, t, p, r)
+        _stamp(c, t, p, outcome)
+        codes.append(outcome.exit_code)
     index = report.write_index(Path(str(cfg.results_dir)), papers())
     _log(f"wrote {index}")
     return max(codes, default=0)
@@ -270,8 +336,10 @@ def main() -> None:
         if len(modes) > 1:
             raise UserError(f"{' and '.join(modes)} cannot be given together: choose one")
         register()
-        if not any(flags.get(f) for f in _NOT_A_RUN):
-            check_overrides(CONF_DIR, overrides, bool(flags.get("multirun")))
+        if flags.get("multirun") and not any(flags.get(f) for f in _NOT_A_RUN):
+            # every job of a sweep composes before the first starts; a single run's config is composed
+            # by hydra.main itself, whose errors are mapped below to the same one line (exit 2)
+            check_overrides(CONF_DIR, overrides, True)
         # Hydra then raises instead of printing its own report and exiting 1; the cases are mapped below
         os.environ["HYDRA_FULL_ERROR"] = "1"
         _hydra_main()

@@ -22,6 +22,7 @@ import math
 import os
 import tempfile
 from dataclasses import dataclass, field
+from functools import cached_property
 from pathlib import Path
 from typing import Any, Iterable, Mapping
 
@@ -31,10 +32,11 @@ from hydra.errors import HydraException, InstantiationException
 from omegaconf import DictConfig, OmegaConf, open_dict
 from omegaconf.errors import OmegaConfBaseException
 
-from repro.cache import CacheKey
+from repro.cache import CacheKey, canonical, code_digest, dependencies_digest
 from repro.claims import Claim, load_claims
 from repro.errors import UserError
 from repro.metrics import metric_inputs
+from repro.plan_memo import PlanMemo, memo_name
 from repro.plotting import panel_runs
 from repro.registry import Declared, get_experiment_kind, get_figure_kind
 
@@ -169,7 +171,8 @@ class Run:
     id: str  # "fig3", "fig3@control:rigid", "fig3@alt:k_units/si"
     experiment: str
     kind: str
-    cfg: DictConfig
+    #: the run's composed config, resolved, as plain data (no ``paper`` node); read, never changed
+    config: Mapping[str, Any]
     expect: str = "ok"
     grid: tuple[tuple[str, Any], ...] = ()
     role: str = "experiment"  # "experiment", "control" or "alternative"
@@ -177,15 +180,16 @@ class Run:
     #: the content address, computed once (resolving a config costs ~10 ms and a plan asks often)
     key: CacheKey | None = field(default=None, compare=False, repr=False)
 
+    @cached_property
+    def cfg(self) -> DictConfig:
+        """The config as an OmegaConf node, built on first use (a warm plan's runs are mostly never run;
+        a worker process gets the plain data)."""
+        return OmegaConf.create(copy.deepcopy(dict(self.config)))
+
     def resolved(self) -> dict[str, Any]:
-        """The run's resolved config without the paper's declarations (a run's config has none; popped
-        for configs composed elsewhere) and the run keys."""
-        data = OmegaConf.to_container(self.cfg, resolve=True)
-        assert isinstance(data, dict)
-        data.pop("paper", None)
+        """The run's resolved config without the run keys, with the experiment's override list."""
+        data = {k: v for k, v in self.config.items() if k not in (*RUN_KEYS, "paper")}
         data["overrides"] = list(self.overrides)
-        for key in RUN_KEYS:
-            data.pop(key, None)
         return data
 
     def cache_key(self) -> CacheKey:
@@ -195,6 +199,10 @@ class Run:
             object.__setattr__(self, "key", CacheKey.of(self.experiment, self.resolved()))
         assert self.key is not None
         return self.key
+
+    def __getstate__(self) -> dict[str, Any]:
+        # to a worker: the plain data only (the OmegaConf node, when built, is rebuilt there)
+        return {k: v for k, v in self.__dict__.items() if k != "cfg"}
 
 
 def _cause(exc: BaseException) -> str:
@@ -225,7 +233,7 @@ class _Composer:
     """Composes and declares runs once per distinct override list (memoised)."""
 
     def __init__(self, key: str, experiments: Mapping[str, Experiment], extra: list[str],
-                 max_samples: int, store: DeclarationStore | None = None) -> None:
+                 max_samples: int, store: DeclarationStore | None = None, memo: PlanMemo | None = None) -> None:
         self.key = key
         self.experiments = experiments
         self.extra = extra
@@ -233,17 +241,26 @@ class _Composer:
         self.store = store
         self._cfg: dict[tuple[str, tuple[str, ...]], DictConfig] = {}
         self._declared: dict[str, Declared] = {}
-        self._keys: dict[tuple[str, int], CacheKey] = {}
         self._groups: dict[tuple[str, ...], DictConfig] = {}
+        self._memo = memo
+        self._memo_name = memo_name("runs", key, list(extra)) if memo is not None else ""
+        #: composed run configs (plain resolved data, content address) and compositions that failed
+        self._records: dict[str, dict[str, Any]] = memo.load(self._memo_name) if memo is not None else {}
+        self._loaded = len(self._records)
+        self._runs: dict[str, tuple[dict[str, Any], CacheKey]] = {}
 
     def compose(self, name: str, more: tuple[str, ...] = (), where: str = "") -> DictConfig:
+        """The composed config of experiment ``name`` under ``more``; UserError naming ``where``."""
+        try:
+            return self._typed(name, more)
+        except (HydraException, OmegaConfBaseException) as exc:
+            raise UserError(f"{where or 'experiment ' + repr(name)}: {_cause(exc)}") from None
+
+    def _typed(self, name: str, more: tuple[str, ...]) -> DictConfig:
         key = (name, more)
         if key not in self._cfg:
-            try:
-                self._cfg[key] = self._values_on(name, more) if more and all(map(_is_value, more)) \
-                    else self._split(name, more)
-            except (HydraException, OmegaConfBaseException) as exc:
-                raise UserError(f"{where or 'experiment ' + repr(name)}: {_cause(exc)}") from None
+            self._cfg[key] = self._values_on(name, more) if more and all(map(_is_value, more)) \
+                else self._split(name, more)
         return self._cfg[key]
 
     def _merged(self, name: str, more: tuple[str, ...]) -> list[str]:
@@ -274,7 +291,7 @@ class _Composer:
         """The experiment's composed config with value overrides set on a copy: what Hydra's compose of
         the merged override list gives (the same parser, the schema's types and key checks), without a
         full composition per control or alternative (tested against compose)."""
-        return self._set(self.compose(name), more)
+        return self._set(self._typed(name, ()), more)
 
     @staticmethod
     def _set(base: DictConfig, overrides: Iterable[str]) -> DictConfig:
@@ -284,17 +301,39 @@ class _Composer:
             OmegaConf.update(cfg, parsed.key_or_group, parsed.value(), merge=False)
         return cfg
 
-    def run(self, run_id: str, name: str, more: tuple[str, ...], role: str, where: str) -> Run:
-        """The Run of experiment ``name`` under the overrides ``more``, its content address computed once
-        per distinct composition (a plan builds the same one for many claims)."""
+    def record(self, name: str, more: tuple[str, ...] = (), where: str = "") -> tuple[dict[str, Any], CacheKey]:
+        """The resolved config (plain data) and content address of experiment ``name`` under ``more``:
+        from the plan memo, or composed (and recorded, failures too: the same UserError each time)."""
         exp = self.experiments[name]
-        cfg = self.compose(name, more, where)
-        memo = (name, id(cfg))  # compose() keeps cfg alive, so its id is stable
-        if memo not in self._keys:
-            self._keys[memo] = Run(run_id, name, exp.kind, cfg, exp.expect, exp.grid, role,
-                                   exp.overrides).cache_key()
-        return Run(run_id, name, exp.kind, cfg, exp.expect, exp.grid, role, exp.overrides,
-                   self._keys[memo])
+        rkey = canonical([name, list(exp.overrides), list(more)])
+        if rkey not in self._runs:
+            entry = self._records.get(rkey)
+            if entry is None:
+                try:
+                    cfg = self._typed(name, more)
+                except (HydraException, OmegaConfBaseException) as exc:
+                    entry = self._records[rkey] = {"error": _cause(exc)}
+                    raise UserError(f"{where or 'experiment ' + repr(name)}: {entry['error']}") from None
+                data = OmegaConf.to_container(cfg, resolve=True)
+                assert isinstance(data, dict)
+                key = Run(name, name, exp.kind, data, overrides=exp.overrides).cache_key()
+                entry = self._records[rkey] = {"config": data, "key": key.config}
+            if "error" in entry:
+                raise UserError(f"{where or 'experiment ' + repr(name)}: {entry['error']}")
+            self._runs[rkey] = (entry["config"], CacheKey(str(entry["key"]), code_digest(),
+                                                          dependencies_digest()))
+        return self._runs[rkey]
+
+    def run(self, run_id: str, name: str, more: tuple[str, ...], role: str, where: str) -> Run:
+        """The Run of experiment ``name`` under the overrides ``more`` (:meth:`record`)."""
+        exp = self.experiments[name]
+        data, key = self.record(name, more, where)
+        return Run(run_id, name, exp.kind, data, exp.expect, exp.grid, role, exp.overrides, key)
+
+    def save(self) -> None:
+        """Keep what this plan composed for the next one (when it composed anything new)."""
+        if self._memo is not None and len(self._records) > self._loaded:
+            self._memo.save(self._memo_name, self._records)
 
     def declare(self, run: Run, where: str) -> Declared:
         key = run.cache_key()
@@ -304,7 +343,7 @@ class _Composer:
                 kind = get_experiment_kind(run.kind)
             except KeyError as exc:
                 raise UserError(f"paper.experiments.{run.experiment}.kind: {exc.args[0]}") from None
-            self._check_work(run.cfg, where)
+            self._check_work(run.config, where)
             known = self.store.get(key) if self.store is not None else None
             if known is not None:  # built before from this very config, code and dependencies
                 self._declared[digest] = known
@@ -319,16 +358,16 @@ class _Composer:
                 self.store.put(key, self._declared[digest])
         return self._declared[digest]
 
-    def _check_work(self, cfg: DictConfig, where: str) -> None:
-        duration = float(cfg.sim.duration)
+    def _check_work(self, cfg: Mapping[str, Any], where: str) -> None:
+        duration = float(cfg["sim"]["duration"])
         if not (math.isfinite(duration) and duration > 0):
-            raise UserError(f"{where}: sim.duration must be finite and > 0, got {cfg.sim.duration}")
+            raise UserError(f"{where}: sim.duration must be finite and > 0, got {cfg['sim']['duration']}")
         integrator = cfg.get("integrator")
         if integrator is None or integrator.get("dt") is None:
             return
-        dt = float(integrator.dt)
+        dt = float(integrator["dt"])
         if not (math.isfinite(dt) and dt > 0):
-            raise UserError(f"{where}: integrator.dt must be finite and > 0, got {integrator.dt}")
+            raise UserError(f"{where}: integrator.dt must be finite and > 0, got {integrator['dt']}")
         samples = duration / dt
         if samples > self.max_samples:
             raise UserError(f"{where}: sim.duration / integrator.dt = {samples:.3g} samples, more than "
@@ -461,7 +500,8 @@ def make_plan(cfg: DictConfig, task_overrides: Iterable[str]) -> Plan:
     else:
         selected = expand_ids([str(cfg.experiment)], experiments, grids, "experiment")
     store = DeclarationStore(Path(str(cfg.cache_dir))) if cfg.cache else None
-    composer = _Composer(key, experiments, user_overrides(task_overrides), int(cfg.max_samples), store)
+    memo = PlanMemo(Path(str(cfg.cache_dir))) if cfg.cache else None
+    composer = _Composer(key, experiments, user_overrides(task_overrides), int(cfg.max_samples), store, memo)
     runs: dict[str, Run] = {}
     declared: dict[str, Declared] = {}
     for name in selected:
@@ -547,7 +587,7 @@ def make_plan(cfg: DictConfig, task_overrides: Iterable[str]) -> Plan:
         for assumption in assumptions:
             for alt, overrides in assumption.alternatives:
                 if judged and (assumption.id, alt) not in applied:
-                    composer.compose(selected[0], overrides, f"paper.assumptions.{assumption.id}.alternatives.{alt}")
+                    composer.record(selected[0], overrides, f"paper.assumptions.{assumption.id}.alternatives.{alt}")
     figures: dict[str, dict[str, Any]] = {}
     reads: dict[str, frozenset[str] | None] = {}
     for fid, spec_node in paper.figures.items():
@@ -579,5 +619,6 @@ def make_plan(cfg: DictConfig, task_overrides: Iterable[str]) -> Plan:
                 if missing:
                     raise UserError(f"{where}: experiment {name!r} has no column {missing}")
         figures[fid] = spec
+    composer.save()
     return Plan(key, paper, experiments, grids, tuple(selected), runs, declared, tuple(claims), judged,
                 figures, reads, tuple(assumptions), bool(cfg.sensitivity), cfg.experiment is not None)

@@ -16,21 +16,30 @@ from __future__ import annotations
 
 import io
 from contextvars import ContextVar
+from functools import lru_cache
 from pathlib import Path
+from types import ModuleType
 from typing import Any, Callable, Iterable, Mapping
 
-import matplotlib
+import numpy as np
 
-matplotlib.use("Agg")
-import matplotlib.pyplot as plt  # noqa: E402
-import numpy as np  # noqa: E402
-from PIL import Image  # noqa: E402
-
-from repro.registry import figure_kind  # noqa: E402
-from repro.results import Result  # noqa: E402
+from repro.registry import figure_kind
+from repro.results import Result
 
 _LABELS = {"x": "x", "y": "y", "x_d": "x_d", "y_d": "y_d", "e_x": "e_x = x_d - x",
            "e_y": "e_y = y_d - y", "u1": "u1 (motor 1)", "u2": "u2 (motor 2)"}
+
+
+@lru_cache(maxsize=1)
+def pyplot() -> ModuleType:
+    """``matplotlib.pyplot`` on the Agg backend, imported on first use: a run that draws nothing (a warm
+    run, a sweep job's plan) does not pay matplotlib's import (~0.5 s)."""
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    return plt
 
 
 #: when set (repro.api), the figures written are kept open here by file stem instead of being closed
@@ -50,6 +59,8 @@ def write_png(fig: Any, path: Path, dpi: int = 110) -> None:
 def quantize_png(source: Any, path: Path) -> None:
     """The PNG read from ``source`` (a path or a file object) with its colours reduced to a 256-colour
     palette, written to ``path``."""
+    from PIL import Image  # matplotlib's own dependency, loaded with it
+
     with Image.open(source) as image:
         image.convert("RGB").quantize(256).save(path, format="PNG", optimize=True)
 
@@ -62,7 +73,7 @@ def save_figure(fig: Any, spec: Mapping[str, Any], path: Path) -> None:
     write_png(fig, path, dpi=110)
     kept = KEEP_FIGURES.get()
     if kept is None:
-        plt.close(fig)
+        pyplot().close(fig)
     else:
         kept[Path(path).stem] = fig
 
@@ -210,7 +221,7 @@ def panels_figure(spec: Mapping[str, Any], results: Mapping[str, Result], path: 
     panels = list(spec["panels"])
     ncols = 2 if len(panels) > 1 else 1
     nrows = int(np.ceil(len(panels) / ncols))
-    fig, axes = plt.subplots(nrows, ncols, figsize=(5.2 * ncols, 3.6 * nrows), squeeze=False)
+    fig, axes = pyplot().subplots(nrows, ncols, figsize=(5.2 * ncols, 3.6 * nrows), squeeze=False)
     notes: list[str] = []
     for i, (ax, panel) in enumerate(zip(axes.flat, panels)):
         _PANELS[panel.get("kind", "timeseries")](ax, panel, results, first, notes, f"panel {i + 1}")

@@ -16,7 +16,7 @@ from dataclasses import dataclass
 from datetime import datetime, timezone
 from importlib import metadata
 from pathlib import Path
-from typing import Any, Mapping
+from typing import Any, Iterable, Mapping
 
 import yaml
 
@@ -55,6 +55,24 @@ class Outcome:
         if self.experiments_not_ok or self.figures_failed:
             return EXIT_EXPERIMENT_FAILED
         return EXIT_CLAIMS_DIFFER if self.claims_failed else EXIT_OK
+
+
+def outcome_record(outcome: Outcome, figures: Iterable[str]) -> dict[str, Any]:
+    """An Outcome as plain data (kept with a folder's stamp, :mod:`repro.report_stamp`); ``figures``
+    the figures the folder holds, which a run that finds the folder current reuses."""
+    return {"experiments_not_ok": list(outcome.experiments_not_ok), "claims_failed": list(outcome.claims_failed),
+            "counts": outcome.counts.as_dict(), "figures_failed": list(outcome.figures_failed),
+            "figures": sorted(set(figures) - set(outcome.figures_failed))}
+
+
+def outcome_of(folder: Path, record: Mapping[str, Any]) -> Outcome | None:
+    """The Outcome :func:`outcome_record` kept (None when the record does not read as one)."""
+    try:
+        return Outcome(Path(folder), [str(x) for x in record["experiments_not_ok"]],
+                       [str(x) for x in record["claims_failed"]], Counts(**record["counts"]),
+                       tuple(str(x) for x in record["figures_failed"]), tuple(str(x) for x in record["figures"]))
+    except (KeyError, TypeError):
+        return None
 
 
 def git_commit() -> str:
@@ -400,8 +418,14 @@ def write_index(results_dir: Path, keys: list[str]) -> Path:
             gallery.append(f"| {thumb}<br>{fid} | {'<br>'.join(by_figure.get(fid, [])) or '-'} |")
     path = results_dir / "README.md"
     results_dir.mkdir(parents=True, exist_ok=True)
+    text = "\n".join(lines + ["", "# Gallery"] + gallery) + "\n"
+    try:
+        if path.read_text() == text:
+            return path  # unchanged: not rewritten
+    except (OSError, UnicodeDecodeError):
+        pass
     tmp = path.with_name(".README.md.tmp")
-    tmp.write_text("\n".join(lines + ["", "# Gallery"] + gallery) + "\n")
+    tmp.write_text(text)
     tmp.replace(path)
     return path
 

@@ -19,7 +19,6 @@ from dataclasses import dataclass
 from typing import Callable, Sequence
 
 import pandas as pd
-from omegaconf import OmegaConf
 
 from repro.cache import ResultCache
 from repro.plan import Plan, Run
@@ -59,11 +58,6 @@ def _finish(run: Run, res: Result) -> Result:
     if run.grid:
         scalars["grid"] = {k: v for k, v in run.grid}
     return dataclasses.replace(res, experiment=run.experiment, expect=run.expect, scalars=scalars)
-
-
-def _portable(run: Run) -> Run:
-    """The run with a plain (untyped) config: the structured schemas do not pickle to a worker."""
-    return dataclasses.replace(run, cfg=OmegaConf.create(OmegaConf.to_container(run.cfg, resolve=True)))
 
 
 def _child(run: Run) -> Result:
@@ -139,7 +133,7 @@ def execute_all(plans: Sequence[Plan], cache: ResultCache | None, jobs: int = 0,
     context = multiprocessing.get_context("fork" if sys.platform.startswith("linux") else "spawn")
     pool = ProcessPoolExecutor(max_workers=workers, mp_context=context, initializer=_ignore_sigint)
     try:
-        futures: dict[Future[Result], tuple[int, Run]] = {pool.submit(_child, _portable(run)): (i, run)
+        futures: dict[Future[Result], tuple[int, Run]] = {pool.submit(_child, run): (i, run)
                                                           for i, run in first}
         for future in as_completed(futures):
             store(*futures[future], future.result())

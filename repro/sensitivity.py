@@ -10,19 +10,21 @@ import hashlib
 from pathlib import Path
 from typing import Any, Mapping
 
-import matplotlib
+import numpy as np
 
-matplotlib.use("Agg")
-import matplotlib.pyplot as plt  # noqa: E402
-import numpy as np  # noqa: E402
-from matplotlib.colors import ListedColormap  # noqa: E402
-
-from repro.cache import canonical, code_digest  # noqa: E402
-from repro.figure_store import FigureStore  # noqa: E402
-from repro.plan import Plan  # noqa: E402
-from repro.plotting import write_png  # noqa: E402
+from repro.cache import canonical, code_digest
+from repro.figure_store import FigureStore
+from repro.plan import Plan
+from repro.plotting import pyplot, write_png
 
 _CODE = {"pass": 2, "fail": 0, "not run": 1}
+
+
+def _colormap(colours: list[str]) -> Any:
+    """A discrete colormap (matplotlib imported when a matrix is drawn)."""
+    from matplotlib.colors import ListedColormap
+
+    return ListedColormap(colours)
 
 
 def columns(plan: Plan) -> list[str]:
@@ -76,9 +78,9 @@ def write_sensitivity(plan: Plan, claims: Mapping[str, Mapping[str, Any]], folde
     if figures is not None and figures.get(key, dest) is not None:
         return
     label = max(len(r) for r in rows)
-    fig, ax = plt.subplots(figsize=(2.5 + 0.08 * label + 0.5 * len(cols),
+    fig, ax = pyplot().subplots(figsize=(2.5 + 0.08 * label + 0.5 * len(cols),
                                     2.4 + 0.26 * len(rows) + 0.07 * max(len(c) for c in cols)))
-    ax.imshow(matrix, cmap=ListedColormap(["#d9534f", "#dddddd", "#5cb85c"]), vmin=0, vmax=2, aspect="auto")
+    ax.imshow(matrix, cmap=_colormap(["#d9534f", "#dddddd", "#5cb85c"]), vmin=0, vmax=2, aspect="auto")
     for i, cid in enumerate(rows):
         base = claims[cid]["status"]
         for j, col in enumerate(cols):
@@ -90,6 +92,6 @@ def write_sensitivity(plan: Plan, claims: Mapping[str, Mapping[str, Any]], folde
     ax.set_title("claims under alternative readings (green pass, red fail, grey not evaluated)", fontsize=8)
     fig.tight_layout()
     write_png(fig, dest, dpi=100)
-    plt.close(fig)
+    pyplot().close(fig)
     if figures is not None:
         figures.put(key, dest, [])

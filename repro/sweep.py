@@ -21,18 +21,14 @@ import sys
 from pathlib import Path
 from typing import Any
 
-import matplotlib
+import pandas as pd
+import yaml
+from hydra.experimental.callback import Callback
+from omegaconf import DictConfig
 
-matplotlib.use("Agg")
-import matplotlib.pyplot as plt  # noqa: E402
-import pandas as pd  # noqa: E402
-import yaml  # noqa: E402
-from hydra.experimental.callback import Callback  # noqa: E402
-from omegaconf import DictConfig  # noqa: E402
-
-from repro.errors import (EXIT_BAD_INPUT, EXIT_CLAIMS_DIFFER, EXIT_EXPERIMENT_FAILED,  # noqa: E402
+from repro.errors import (EXIT_BAD_INPUT, EXIT_CLAIMS_DIFFER, EXIT_EXPERIMENT_FAILED,
                           EXIT_INTERNAL, EXIT_OK, STATUS)
-from repro.plotting import write_png  # noqa: E402
+from repro.plotting import pyplot, write_png
 
 
 RESULTS_POINTER = "results_dir.txt"  # in each job folder: where the job wrote its results
@@ -158,7 +154,7 @@ def _plot(table: pd.DataFrame, x: str, claims: list[str], path: Path) -> None:
     """Each claim value against the swept parameter ``x``."""
     ncols = min(3, len(claims))
     nrows = -(-len(claims) // ncols)
-    fig, axes = plt.subplots(nrows, ncols, figsize=(4.2 * ncols, 3.0 * nrows), squeeze=False)
+    fig, axes = pyplot().subplots(nrows, ncols, figsize=(4.2 * ncols, 3.0 * nrows), squeeze=False)
     order = table.sort_values(x)
     for ax, c in zip(axes.flat, claims):
         ax.plot(order[x], order[c], "o-")
@@ -169,7 +165,7 @@ def _plot(table: pd.DataFrame, x: str, claims: list[str], path: Path) -> None:
         ax.set_visible(False)
     fig.tight_layout()
     write_png(fig, path, dpi=100)
-    plt.close(fig)
+    pyplot().close(fig)
 
 
 def sweep_exit_code(table: pd.DataFrame) -> int:

@@ -124,5 +124,16 @@ def test_all_papers_and_index(tmp_path: Path) -> None:
     assert out.returncode in (0, 1), out.stderr
     index = (tmp_path / "README.md").read_text()
     assert "| `veldpaus1996` |" in index and "(veldpaus1996/REPORT.md)" in index
+    written = {p: p.stat().st_mtime_ns for p in tmp_path.rglob("*") if p.is_file() and "cache" not in p.parts}
+    again = repro("paper=all", "sim.duration=0.3", f"results_dir={tmp_path}")
+    assert again.returncode == out.returncode, again.stderr
+    assert again.stderr.count(": unchanged (every input and Result as when it was written") == 5, again.stderr
+    assert "no cache entry" not in again.stderr and "figures:" not in again.stderr
+    assert {p: p.stat().st_mtime_ns for p in written} == written  # nothing rewritten, not even README.md
+    (tmp_path / "raouf2013" / "REPORT.md").write_text("edited")  # a folder that is not as stamped
+    edited = repro("paper=all", "sim.duration=0.3", f"results_dir={tmp_path}")
+    assert edited.stderr.count(": unchanged (") == 4, edited.stderr
+    assert "wrote " + str(tmp_path / "raouf2013") + "/REPORT.md" in edited.stderr, edited.stderr
+    assert (tmp_path / "raouf2013" / "REPORT.md").read_text().startswith("# Reproduction report")
     bad = repro("paper=all", "experiment=fig3", f"results_dir={tmp_path}")
     assert bad.returncode == 2 and "paper=<key>" in bad.stderr

@@ -11,16 +11,12 @@ from __future__ import annotations
 
 from typing import Any, Mapping
 
-import matplotlib
+import numpy as np
 
-matplotlib.use("Agg")
-import matplotlib.pyplot as plt  # noqa: E402
-import numpy as np  # noqa: E402
-
-from repro.metrics.common import norm_of  # noqa: E402
-from repro.plotting import save_figure  # noqa: E402
-from repro.registry import figure_kind  # noqa: E402
-from repro.results import Result  # noqa: E402
+from repro.metrics.common import norm_of
+from repro.plotting import pyplot, save_figure
+from repro.registry import figure_kind
+from repro.results import Result
 
 
 def _estimates_reads(spec: Mapping[str, Any]) -> frozenset[str]:
@@ -36,7 +32,7 @@ def estimates_on_own_scale(spec: Mapping[str, Any], results: Mapping[str, Result
     panels = list(spec["panels"])
     ncols = 2
     nrows = int(np.ceil(len(panels) / ncols))
-    fig, axes = plt.subplots(nrows, ncols, figsize=(10.4, 3.6 * nrows), squeeze=False)
+    fig, axes = pyplot().subplots(nrows, ncols, figsize=(10.4, 3.6 * nrows), squeeze=False)
     notes: list[str] = []
     t = res.data["t"].to_numpy()
     for ax, panel in zip(axes.flat, panels):
@@ -72,7 +68,7 @@ def _sweep_reads(spec: Mapping[str, Any]) -> frozenset[str]:
 def sweep_kd(spec: Mapping[str, Any], results: Mapping[str, Result], path: Any) -> list[str]:
     """|e| of the end point against time for each run of the K_d sweep (each Result carries its K_d in
     ``scalars["grid"]``), log scale, with the 1 cm and 2 cm levels of the tracking readings dotted."""
-    fig, ax = plt.subplots(figsize=(7.0, 4.2))
+    fig, ax = pyplot().subplots(figsize=(7.0, 4.2))
     notes: list[str] = []
     for name in spec["experiments"]:
         res = results[str(name)]

@@ -6,16 +6,12 @@ from __future__ import annotations
 from pathlib import Path
 from typing import Any, Mapping
 
-import matplotlib
+import numpy as np
 
-matplotlib.use("Agg")
-import matplotlib.pyplot as plt  # noqa: E402
-import numpy as np  # noqa: E402
-
-from repro.papers.penafernandez_dcsv.metrics import printed_violation_series  # noqa: E402
-from repro.plotting import save_figure, write_png  # noqa: E402
-from repro.registry import figure_kind  # noqa: E402
-from repro.results import Result  # noqa: E402
+from repro.papers.penafernandez_dcsv.metrics import printed_violation_series
+from repro.plotting import pyplot, save_figure, write_png
+from repro.registry import figure_kind
+from repro.results import Result
 
 
 def _cube_limits(ax: Any, points: np.ndarray, margin: float = 0.08) -> None:
@@ -36,7 +32,7 @@ def paths_3d(spec: Mapping[str, Any], results: Mapping[str, Result], path: Path)
     """Fig. 5: the position error |p_d - p| of every run against time (the informative panel, large),
     with the end-effector paths in the world frame beside it (small: at millimetre errors the six
     paths and the target cannot be told apart at the path's 0.54 m scale)."""
-    fig = plt.figure(figsize=(12.0, 5.0))
+    fig = pyplot().figure(figsize=(12.0, 5.0))
     grid = fig.add_gridspec(1, 3)
     ax2 = fig.add_subplot(grid[0, :2])
     ax = fig.add_subplot(grid[0, 2], projection="3d")
@@ -89,7 +85,7 @@ def violation_panels(spec: Mapping[str, Any], results: Mapping[str, Result], pat
     drawn is rounding: :func:`repro.papers.penafernandez_dcsv.metrics.printed_violation_series`; gaps
     where J_b is singular to working precision)."""
     panels = list(spec["panels"])
-    fig, axes = plt.subplots(len(panels), 1, figsize=(7.5, 3.2 * len(panels)), squeeze=False)
+    fig, axes = pyplot().subplots(len(panels), 1, figsize=(7.5, 3.2 * len(panels)), squeeze=False)
     notes: list[str] = []
     for ax, panel in zip(axes[:, 0], panels):
         for k, exp in enumerate(panel["experiments"]):
@@ -123,7 +119,7 @@ def stick_figures(spec: Mapping[str, Any], results: Mapping[str, Result], path: 
     res = results[spec["experiments"][0]]
     d = res.data
     times = [float(v) for v in spec["times_ms"]]
-    fig = plt.figure(figsize=(2.6 * len(times), 3.0))
+    fig = pyplot().figure(figsize=(2.6 * len(times), 3.0))
     t = d["t"].to_numpy()
     every = np.vstack([d[[f"o{i}_{a}" for a in "XYZ"]].to_numpy() for i in range(7)])
     notes: list[str] = []
@@ -142,5 +138,5 @@ def stick_figures(spec: Mapping[str, Any], results: Mapping[str, Result], path: 
     fig.suptitle(spec.get("title", ""), fontsize=9)
     fig.tight_layout()
     write_png(fig, path, dpi=110)
-    plt.close(fig)
+    pyplot().close(fig)
     return notes + ([] if res.ok else [f"the run is {res.status} at t = {res.sim_s:.3g} s"])

@@ -4,6 +4,8 @@ from __future__ import annotations
 
 from typing import Mapping
 
+import numpy as np
+
 from repro.metrics import Experiment, Scalar, metric, need
 from repro.results import Result
 
@@ -24,7 +26,7 @@ def scalar_scaled(results: Mapping[str, Result], experiment: Experiment, name: S
     return scale * float(need(results, experiment).scalars[name])
 
 
-def printed_constraint_violation(model: object, q: "np.ndarray", qd: "np.ndarray") -> float:
+def printed_constraint_violation(model: object, q: np.ndarray, qd: np.ndarray) -> float:
     """||A^T(q) q'||_inf with A(q) as printed in sec. II (item ii) and fig. 6, evaluated literally in
     double precision: ``S_b = J_b^-1`` (body Jacobian of the UR5's six link angles) and
     ``A = (I - S_b (S_b^T S_b)^-1 S_b^T) S_b (S_b^T S_b)^-1``, ``q'`` the six link rates [rad/s].
@@ -49,14 +51,14 @@ def printed_constraint_violation(model: object, q: "np.ndarray", qd: "np.ndarray
     return float(np.max(np.abs(A.T @ np.asarray(qd, dtype=float)[:6])))
 
 
-def _stored_precision(x: "np.ndarray") -> "np.ndarray":
+def _stored_precision(x: np.ndarray) -> np.ndarray:
     """``x`` rounded to 10 significant digits, as a stored Result's CSV holds it."""
     import numpy as np
 
     return np.vectorize(lambda v: float(f"{v:.10g}"))(np.asarray(x, dtype=float))
 
 
-def printed_violation_series(res: Result) -> "np.ndarray":
+def printed_violation_series(res: Result) -> np.ndarray:
     """Per sample of a run, ||A^T(q) q'||_inf with the printed A(q) evaluated literally
     (:func:`printed_constraint_violation`) on the states as stored (10 digits); NaN where J_b is
     singular to working precision. Read by the metrics below and by fig. 6."""

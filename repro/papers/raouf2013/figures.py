@@ -7,15 +7,11 @@ from __future__ import annotations
 from pathlib import Path
 from typing import Any, Mapping
 
-import matplotlib
+import numpy as np
 
-matplotlib.use("Agg")
-import matplotlib.pyplot as plt  # noqa: E402
-import numpy as np  # noqa: E402
-
-from repro.plotting import save_figure  # noqa: E402
-from repro.registry import figure_kind  # noqa: E402
-from repro.results import Result  # noqa: E402
+from repro.plotting import pyplot, save_figure
+from repro.registry import figure_kind
+from repro.results import Result
 
 
 def _eigen_axes(ax: Any, res: Result, link: int, paper_alpha_c: float | None) -> list[str]:
@@ -81,7 +77,7 @@ def eigenvalues(spec: Mapping[str, Any], results: Mapping[str, Result], path: Pa
     paper's format (``paper_ylim``), (b) ours over [0, 2] on a symmetric log scale."""
     res = results[spec["experiments"][0]]
     link = int(spec.get("link", 1))
-    fig, (ax1, ax2) = plt.subplots(1, 2, figsize=(11.0, 4.4))
+    fig, (ax1, ax2) = pyplot().subplots(1, 2, figsize=(11.0, 4.4))
     ax1.set_title("(a) the paper's format", fontsize=9)
     notes = _paper_format_axes(ax1, res, link, spec.get("paper_alpha_c"), tuple(spec["paper_ylim"]))
     ax2.set_title("(b) real parts over [0, 2], symmetric log scale", fontsize=9)
@@ -95,7 +91,7 @@ def nyquist_and_eigenvalues(spec: Mapping[str, Any], results: Mapping[str, Resul
     """(a) Nyquist diagram of the link-2 linear part, (b) its eigenvalues against alpha2 in the paper's
     format (``paper_ylim``), (c) the same over [0, 2] on a symmetric log scale."""
     nyq, stab = results[spec["experiments"][0]], results[spec["experiments"][1]]
-    fig, (ax1, ax3, ax2) = plt.subplots(1, 3, figsize=(15.0, 4.4))
+    fig, (ax1, ax3, ax2) = pyplot().subplots(1, 3, figsize=(15.0, 4.4))
     d = nyq.data
     ax1.plot(d["G_re"], d["G_im"], lw=1.2, label="G(j omega), omega >= 0")
     ax1.plot(d["G_re"], -d["G_im"], "--", lw=0.8, color="0.5", label="omega < 0")
@@ -123,7 +119,7 @@ def floquet_figure(spec: Mapping[str, Any], results: Mapping[str, Result], path:
     eigenvalues' largest real part (worst instant of the period and time mean)."""
     res = results[spec["experiments"][0]]
     d, s = res.data, res.scalars
-    fig, axes = plt.subplots(1, 2, figsize=(11.0, 4.2))
+    fig, axes = pyplot().subplots(1, 2, figsize=(11.0, 4.2))
     notes = []
     for ax, link in zip(axes, (1, 2)):
         a = d["alpha"].to_numpy()
@@ -153,7 +149,7 @@ def sector_figure(spec: Mapping[str, Any], results: Mapping[str, Result], path: 
     """a(t), b(t) and |a| + |b| of psi (47)-(52) along the motion, with the sector gain k."""
     res = results[spec["experiments"][0]]
     d, s = res.data, res.scalars
-    fig, ax = plt.subplots(figsize=(7.0, 4.2))
+    fig, ax = pyplot().subplots(figsize=(7.0, 4.2))
     ax.plot(d["t"], d["a"], lw=1.2, label="a(t), coefficient of sin q_r2 [N m]")
     ax.plot(d["t"], d["b"], lw=1.2, label="b(t), coefficient of cos q_r2 [N m]")
     ax.plot(d["t"], d["k_t"], "k", lw=1.0, label="|a(t)| + |b(t)|")
@@ -174,7 +170,7 @@ def sector_figure(spec: Mapping[str, Any], results: Mapping[str, Result], path: 
 def triangle(spec: Mapping[str, Any], results: Mapping[str, Result], path: Path) -> list[str]:
     """Fig. 5: (a) the desired path Y_d against X_d with its vertices, (b) x_d(t), y_d(t)."""
     d = results[spec["experiments"][0]].data
-    fig, (ax1, ax2) = plt.subplots(1, 2, figsize=(10.4, 3.8))
+    fig, (ax1, ax2) = pyplot().subplots(1, 2, figsize=(10.4, 3.8))
     ax1.plot(d["x_d"], d["y_d"], lw=1.4, label="desired path")
     ax1.plot(d["x_d"].iloc[:1], d["y_d"].iloc[:1], "o", color="C3", ms=5, label="start (t = 0)")
     ax1.set_xlim(0.29, 0.41)
@@ -201,7 +197,7 @@ def closed_loop_figure(spec: Mapping[str, Any], results: Mapping[str, Result], p
     """Largest real part of the closed-loop eigenvalues against each weight (hierarchical and exact)."""
     res = results[spec["experiments"][0]]
     d, s = res.data, res.scalars
-    fig, axes = plt.subplots(1, 2, figsize=(11.0, 4.2))
+    fig, axes = pyplot().subplots(1, 2, figsize=(11.0, 4.2))
     notes = []
     for ax, link in zip(axes, (1, 2)):
         for coupling, style in (("hierarchical", "-"), ("exact", "--")):

@@ -12,16 +12,12 @@ from __future__ import annotations
 
 from typing import Any, Mapping
 
-import matplotlib
+import numpy as np
 
-matplotlib.use("Agg")
-import matplotlib.pyplot as plt  # noqa: E402
-import numpy as np  # noqa: E402
-
-from repro.metrics.common import window  # noqa: E402
-from repro.plotting import save_figure  # noqa: E402
-from repro.registry import figure_kind  # noqa: E402
-from repro.results import Result  # noqa: E402
+from repro.metrics.common import window
+from repro.plotting import pyplot, save_figure
+from repro.registry import figure_kind
+from repro.results import Result
 
 #: the true parameters (3.2) [kg, kg m, kg m^2, kg m^2]
 P_TRUE = (3.0, 3.0, 15.0, 5.0)
@@ -35,7 +31,7 @@ def compare_estimates(spec: Mapping[str, Any], results: Mapping[str, Result], pa
     names = list(spec["experiments"])
     labels = list(spec.get("labels", names))
     ylims = list(spec.get("ylims") or [None] * len(_NAMES))
-    fig, axes = plt.subplots(2, 2, figsize=(10.4, 6.4), squeeze=False)
+    fig, axes = pyplot().subplots(2, 2, figsize=(10.4, 6.4), squeeze=False)
     notes: list[str] = []
     for ax, sig, p, ylim in zip(axes.flat, _NAMES, P_TRUE, ylims):
         for name, label in zip(names, labels):
@@ -66,7 +62,7 @@ def late_zoom(spec: Mapping[str, Any], results: Mapping[str, Result], path: Any)
     t_min, t_max = float(spec.get("t_min", 40.0)), float(spec.get("t_max", 50.0))
     cols = 2 if len(names) > 1 else 1
     rows = int(np.ceil(len(names) / cols))
-    fig, axes = plt.subplots(rows, cols, figsize=(10.4, 3.2 * rows), squeeze=False)
+    fig, axes = pyplot().subplots(rows, cols, figsize=(10.4, 3.2 * rows), squeeze=False)
     notes: list[str] = []
     for ax, name, label in zip(axes.flat, names, labels):
         res = results[name]
@@ -120,7 +116,7 @@ def sweep_k(spec: Mapping[str, Any], results: Mapping[str, Result], path: Any) -
     """The sec. 3.2.1 stiffness study: error range after the transient and p^3 + p^4 against k."""
     rows = sweep_values(spec, results)
     k = np.array([r["k"] for r in rows])
-    fig, (ax1, ax2) = plt.subplots(1, 2, figsize=(10.4, 4.0))
+    fig, (ax1, ax2) = pyplot().subplots(1, 2, figsize=(10.4, 4.0))
     ax1.fill_between(k, [r["e_min"] for r in rows], [r["e_max"] for r in rows], alpha=0.3,
                      label="range of e_s, e_e")
     ax1.plot(k, [r["e_abs_max"] for r in rows], "o-", label="max |e|")

@@ -5,15 +5,11 @@ from __future__ import annotations
 from pathlib import Path
 from typing import Any, Mapping
 
-import matplotlib
+import numpy as np
 
-matplotlib.use("Agg")
-import matplotlib.pyplot as plt  # noqa: E402
-import numpy as np  # noqa: E402
-
-from repro.plotting import save_figure  # noqa: E402
-from repro.registry import figure_kind  # noqa: E402
-from repro.results import Result  # noqa: E402
+from repro.plotting import pyplot, save_figure
+from repro.registry import figure_kind
+from repro.results import Result
 
 
 @figure_kind("floquet", reads=lambda spec: frozenset({"t", "mu1_re", "mu1_im", "mu2_re", "mu2_im"}))
@@ -21,7 +17,7 @@ def floquet_figure(spec: Mapping[str, Any], results: Mapping[str, Result], path:
     """Eigenvalues of Phi(t, 0) over one period in the complex plane, and their moduli against t."""
     res = results[spec["experiments"][0]]
     d = res.data
-    fig, (ax1, ax2) = plt.subplots(1, 2, figsize=(10.4, 4.2))
+    fig, (ax1, ax2) = pyplot().subplots(1, 2, figsize=(10.4, 4.2))
     phi = np.linspace(0, 2 * np.pi, 400)
     ax1.plot(np.cos(phi), np.sin(phi), color="0.6", lw=0.8, label="unit circle")
     for i in (1, 2):
