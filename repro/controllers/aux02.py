@@ -15,17 +15,35 @@ on it: the controller does not know the elastic joint)::
 
 with ``S_b = J_b^T (J_b J_b^T + lambda^2 I)^-1``, the damped least-squares inverse of the body Jacobian
 (``lambda`` = ``damping``; the paper's start configuration q = 0 is an elbow and wrist singularity, where
-``J_b^-1`` does not exist). ``J_b' q'`` is a central difference of ``J_b`` along ``q'``.
+``J_b^-1`` does not exist). The model supplies the terms: ``M_r`` from its mass matrix (composite-rigid-body
+algorithm), ``C_r q' + g`` and ``J_b' q'`` from its recursive Newton-Euler pass (Featherstone 2008, sec.
+5.3: the bias torques at ``q'' = 0``, and the end-effector acceleration of the forward recursion at
+``q'' = 0``), exact where a central difference of ``J_b`` carried an O(h^2) truncation and round-off error.
 """
 
 from __future__ import annotations
 
 from dataclasses import dataclass, field
-from typing import Any
+from typing import Any, Protocol
 
 import numpy as np
 
 from repro.controllers.base import ContinuousLaw, ControlOutput
+
+
+class RigidArmTerms(Protocol):
+    """What the inner loop (1) needs of the arm model (``repro.models.ur5_flexible.UR5Flexible``)."""
+
+    J_m: float  # [kg m^2] rotor inertia of motor 1, added to joint 1 of the rigid arm
+
+    def mass_matrix(self, q: np.ndarray) -> np.ndarray:
+        """M(q); its first six rows and columns are the links'."""
+
+    def link_bias_torques(self, q: np.ndarray, qd: np.ndarray) -> np.ndarray:
+        """C_L(q, q') q_L' + g(q) of the links (6,)."""
+
+    def body_jacobian_rate(self, q: np.ndarray, qd: np.ndarray) -> np.ndarray:
+        """J_b'(q, q') q' (6,)."""
 
 
 def hat(w: np.ndarray) -> np.ndarray:
@@ -77,18 +95,6 @@ def body_jacobian(model: Any, q: np.ndarray) -> np.ndarray:
     return np.vstack([R.T @ J[:3], R.T @ J[3:]])
 
 
-def body_jacobian_rate(model: Any, q: np.ndarray, qd: np.ndarray, step: float = 1e-6) -> np.ndarray:
-    """J_b'(q, q') q' by a central difference of J_b along q' (6,)."""
-    links, rates = np.asarray(q, float)[:6], np.asarray(qd, float)[:6]
-    speed = float(np.linalg.norm(rates))
-    if speed == 0.0:
-        return np.zeros(6)
-    h = step / speed
-    Jp = body_jacobian(model, links + h * rates)
-    Jm = body_jacobian(model, links - h * rates)
-    return (Jp - Jm) @ rates / (2.0 * h)
-
-
 def dls_inverse(J: np.ndarray, damping: float) -> np.ndarray:
     """Damped least-squares inverse J^T (J J^T + damping^2 I)^-1."""
     return J.T @ np.linalg.inv(J @ J.T + damping**2 * np.eye(J.shape[0]))
@@ -131,21 +137,21 @@ def auxiliary_law(s: TaskState, K_p: float, K_d: float, K_i: float = 0.0,
     return eta
 
 
-def inner_loop(model: Any, q: np.ndarray, qd: np.ndarray, J_b: np.ndarray, eta: np.ndarray,
+def inner_loop(model: RigidArmTerms, q: np.ndarray, qd: np.ndarray, J_b: np.ndarray, eta: np.ndarray,
                damping: float) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
     """Torques of law (1) on the rigid arm, tau = M_r S_b (eta - J_b' q') + C_r q' + g.
 
-    Returns ``(tau (6,), M_r (6, 6), S_b (6, 6), q''_c (6,))``; ``tau[0]`` is the motor-1 torque.
+    ``C_r q' = C_L(q, q_L') q_L'``: on the rigid arm theta1' = q1', and the rotor, of constant inertia, adds
+    no velocity term. Returns ``(tau (6,), M_r (6, 6), S_b (6, 6), q''_c (6,))``; ``tau[0]`` is the
+    motor-1 torque.
     """
     q = np.asarray(q, float)
     qd = np.asarray(qd, float)
     S_b = dls_inverse(J_b, damping)
-    a = S_b @ (eta - body_jacobian_rate(model, q, qd))
+    a = S_b @ (eta - model.body_jacobian_rate(q, qd))
     M_r = model.mass_matrix(q)[:6, :6].copy()
     M_r[0, 0] += model.J_m
-    rigid_qd = np.concatenate([qd[:6], [qd[0]]])
-    h = model.coriolis_matrix(q, rigid_qd)[:6, :6] @ qd[:6] + model.gravity(q)
-    return M_r @ a + h, M_r, S_b, a
+    return M_r @ a + model.link_bias_torques(q, qd), M_r, S_b, a
 
 
 def check_gains(K_p: float, K_d: float, K_i: float, damping: float) -> None:
@@ -199,5 +205,5 @@ class Aux02(ContinuousLaw):
         return {"xi_pos": float(np.linalg.norm(s.xi[:3])), "xi_rot": float(np.linalg.norm(s.xi[3:]))}
 
 
-__all__ = ["Aux02", "TaskState", "ad", "adjoint", "auxiliary_law", "body_jacobian", "body_jacobian_rate",
+__all__ = ["Aux02", "RigidArmTerms", "TaskState", "ad", "adjoint", "auxiliary_law", "body_jacobian",
            "dls_inverse", "hat", "inner_loop", "log_se3", "pose", "task_state"]

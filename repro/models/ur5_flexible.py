@@ -50,10 +50,26 @@ Coordinates and equations
 kg m^2 is a chosen value (not published; of the order of a 100:1 harmonic-drive reflection of a small
 servo rotor). The motor is a pure rotor: it carries no link mass, so it is not coupled to ``q`` in ``M``.
 
-``mass_matrix_derivatives`` uses complex-step differentiation of ``M``: ``dM/dq_k = Im M(q + i h e_k) / h``
-with ``h = 1e-30``, exact to round-off (no subtraction). Every operation in ``_link_mass_matrix`` (sin, cos,
-matmul, einsum, cross, products) is analytic and supported for complex numpy arrays; no ``abs``, ``conj``
-or real casts are used on the differentiated path. The six perturbed evaluations are batched into one call.
+How the terms are computed
+--------------------------
+Two routes, one for speed and one as its check (the paper prints no matrices: "widely available in the
+current literature", sec. V, so the model is ours and so are the algorithms):
+
+* Fast, used by the simulation and the controllers: the link part of ``M`` by the composite-rigid-body
+  algorithm and ``C(q, q') q' + g(q)`` by the recursive Newton-Euler algorithm (Featherstone, *Rigid
+  Body Dynamics Algorithms*, 2008, sec. 6.2 (CRBA) and sec. 5.3 (RNEA); here in base-frame coordinates,
+  where the forward recursions are cumulative sums over the chain and the backward ones reverse sums, so
+  each pass is a handful of vectorised numpy operations). ``accelerations`` evaluates the kinematics
+  once for both. ``body_jacobian_rate`` (``J_b'(q, q') q'``) is the end-effector acceleration of the
+  same forward recursion at ``q'' = 0``.
+* Reference: ``_link_mass_matrix`` (``M`` from the centre-of-mass Jacobians, the formula above) and
+  ``mass_matrix_derivatives`` by complex-step differentiation of it: ``dM/dq_k = Im M(q + i h e_k) / h``
+  with ``h = 1e-30``, exact to round-off (no subtraction). Every operation in ``_link_mass_matrix`` (sin,
+  cos, matmul, einsum, cross, products) is analytic and supported for complex numpy arrays; no ``abs``,
+  ``conj`` or real casts are used on the differentiated path. The six perturbed evaluations are batched
+  into one call. ``coriolis_matrix`` (the full ``C``, from the Christoffel symbols, with ``M' - 2 C``
+  skew-symmetric) is built from it; nothing in the simulation or the controllers needs more than
+  ``C q'``, which the tests check equal to the RNEA's.
 """
 
 from __future__ import annotations
@@ -71,7 +87,63 @@ for _i in range(1, 6):
     _H[_i, _i] = 1.0
 
 _LOWER = np.tril(np.ones((6, 6)))  # _LOWER[i, j] = 1 when joint j moves link i (j <= i)
+_UPPER = np.triu(np.ones((6, 6), dtype=bool))  # j <= k
 _STEP = 1e-30  # complex step
+
+
+def _spatial_cross_tensors() -> tuple[np.ndarray, np.ndarray]:
+    """Constant tensors of the spatial cross products (Featherstone 2008, ch. 2) for
+    ``V = [w; v]``: ``(V x m)_i = X_M[i, j, k] V_j m_k`` with ``V x [a; b] = [w x a; w x b + v x a]`` and
+    ``(V x* f)_i = X_F[i, j, k] V_j f_k`` with ``V x* [n; f] = [w x n + v x f; w x f]``."""
+    eps = np.zeros((3, 3, 3))  # Levi-Civita symbol
+    eps[0, 1, 2] = eps[1, 2, 0] = eps[2, 0, 1] = 1.0
+    eps[0, 2, 1] = eps[2, 1, 0] = eps[1, 0, 2] = -1.0
+    x_m, x_f = np.zeros((6, 6, 6)), np.zeros((6, 6, 6))
+    x_m[:3, :3, :3] = eps
+    x_m[3:, :3, 3:] = eps
+    x_m[3:, 3:, :3] = eps
+    x_f[:3, :3, :3] = eps
+    x_f[:3, 3:, 3:] = eps
+    x_f[3:, :3, 3:] = eps
+    return x_m, x_f
+
+
+_X_M, _X_F = _spatial_cross_tensors()
+_EPS = np.ascontiguousarray(_X_M[:3, :3, :3])  # Levi-Civita symbol: (a x b)_i = eps_ijk a_j b_k
+_SKEW = _EPS.transpose(1, 0, 2).reshape(3, 9)  # (c @ _SKEW).reshape(3, 3) = [c], [c]_ik = eps_ijk c_j
+
+
+def _cross3(a: np.ndarray, b: np.ndarray) -> np.ndarray:
+    """a x b of two 3-vectors (np.cross's generality costs ten times more at this size)."""
+    return np.array([a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]])
+
+
+def _reverse_cumsum(x: np.ndarray) -> np.ndarray:
+    """out[i] = sum_{j >= i} x[j] along the first axis (sums over the subtree of link i)."""
+    return np.cumsum(x[::-1], axis=0)[::-1]
+
+
+@dataclass(frozen=True)
+class LinkKinematics:
+    """Base-frame kinematics of the six links at one configuration (everything the dynamics needs).
+
+    Spatial vectors are in Plucker coordinates at the base origin, ordered [angular; linear]
+    (Featherstone 2008, ch. 2).
+    """
+
+    R: np.ndarray  # (6, 3, 3) rotations R_0i of the DH frames 1..6
+    o: np.ndarray  # (6, 3) [m] origins o_1..o_6
+    axes: np.ndarray  # (6, 6) joint i's motion s_i = [z_{i-1}; o_{i-1} x z_{i-1}]
+    inertia: np.ndarray  # (6, 6, 6) spatial inertias of the links at the base origin
+
+
+@dataclass(frozen=True)
+class LinkMotion:
+    """Spatial velocities V_i and accelerations A_i of the six links (at the base origin, [angular;
+    linear]; A_i includes the base acceleration the recursion started from)."""
+
+    V: np.ndarray  # (6, 6) [rad/s, m/s]
+    A: np.ndarray  # (6, 6) [rad/s^2, m/s^2]
 
 
 @dataclass(frozen=True)
@@ -137,20 +209,24 @@ class UR5Flexible(MechanicalModel):
         object.__setattr__(self, "_inertia", inertia)
         object.__setattr__(self, "_com", np.array(self.com))
         object.__setattr__(self, "_m", m)
-        object.__setattr__(self, "_ca", np.cos(np.array(self.alpha)))
-        object.__setattr__(self, "_sa", np.sin(np.array(self.alpha)))
+        object.__setattr__(self, "_mass_blocks", m[:, None, None] * np.eye(3))  # m_i 1 of the spatial inertias
+        # the DH transform A_i(q) = cos(q) _dh_cos[i] + sin(q) _dh_sin[i] + _dh_const[i], entries
+        # [[c, -s ca, s sa, a c], [s, c ca, -c sa, a s], [0, sa, ca, d], [0, 0, 0, 1]]
+        ca, sa = np.cos(np.array(self.alpha)), np.sin(np.array(self.alpha))
+        a, d = np.array(self.a), np.array(self.d)
+        dh_cos, dh_sin, dh_const = np.zeros((6, 4, 4)), np.zeros((6, 4, 4)), np.zeros((6, 4, 4))
+        dh_cos[:, 0, 0], dh_cos[:, 0, 3], dh_cos[:, 1, 1], dh_cos[:, 1, 2] = 1.0, a, ca, -sa
+        dh_sin[:, 0, 1], dh_sin[:, 0, 2], dh_sin[:, 1, 0], dh_sin[:, 1, 3] = -ca, sa, 1.0, a
+        dh_const[:, 2, 1], dh_const[:, 2, 2], dh_const[:, 2, 3], dh_const[:, 3, 3] = sa, ca, d, 1.0
+        object.__setattr__(self, "_dh_cos", dh_cos)
+        object.__setattr__(self, "_dh_sin", dh_sin)
+        object.__setattr__(self, "_dh_const", dh_const)
 
     # --- kinematics (batched, real or complex) ------------------------------------------------
     def _frames(self, qs: np.ndarray) -> np.ndarray:
         """Base-frame transforms T_0i, i = 1..6, for a batch of link angles: shape (B, 6, 4, 4)."""
-        ct, st = np.cos(qs), np.sin(qs)
-        ca, sa = self._ca, self._sa
-        a, d = np.array(self.a), np.array(self.d)
-        A = np.zeros(qs.shape + (4, 4), dtype=qs.dtype)
-        A[..., 0, 0], A[..., 0, 1], A[..., 0, 2], A[..., 0, 3] = ct, -st * ca, st * sa, a * ct
-        A[..., 1, 0], A[..., 1, 1], A[..., 1, 2], A[..., 1, 3] = st, ct * ca, -ct * sa, a * st
-        A[..., 2, 1], A[..., 2, 2], A[..., 2, 3] = sa, ca, d
-        A[..., 3, 3] = 1.0
+        ct, st = np.cos(qs)[..., None, None], np.sin(qs)[..., None, None]
+        A = ct * self._dh_cos + st * self._dh_sin + self._dh_const  # Rz(q) Tz(d) Tx(a) Rx(alpha)
         T = np.empty_like(A)
         T[:, 0] = A[:, 0]
         for i in range(1, 6):
@@ -184,6 +260,86 @@ class UR5Flexible(MechanicalModel):
         Mw = np.einsum("bijx,bixy,biky->bjk", Jw, Ib, Jw)
         return Mv + Mw
 
+    def link_kinematics(self, q: np.ndarray) -> LinkKinematics:
+        """Frames, joint axes and spatial link inertias at q (6 or 7 entries).
+
+        Link i's spatial inertia at the base origin, with centre of mass c and base-frame inertia tensor
+        I_c about it: ``[[I_c + m [c]^T [c], m [c]], [m [c]^T, m 1]]`` (Featherstone 2008, ch. 2).
+        """
+        T = self._frames(self._links(q)[None, :])[0]
+        R, o = T[:, :3, :3], T[:, :3, 3]
+        z = np.empty((6, 3))
+        z[0] = (0.0, 0.0, 1.0)
+        z[1:] = R[:5, :, 2]
+        axes = np.zeros((6, 6))
+        axes[:, :3] = z
+        axes[1:, 3:] = np.einsum("ijk,nj,nk->ni", _EPS, o[:5], z[1:])  # o_{i-1} x z_{i-1}
+        c = o + (R @ self._com[:, :, None])[:, :, 0]
+        cx = (c @ _SKEW).reshape(6, 3, 3)  # [c]
+        mcx = self._m[:, None, None] * cx
+        inertia = np.empty((6, 6, 6))
+        inertia[:, :3, :3] = (R * self._inertia[:, None, :]) @ R.transpose(0, 2, 1) - mcx @ cx
+        inertia[:, :3, 3:] = mcx
+        inertia[:, 3:, :3] = -mcx
+        inertia[:, 3:, 3:] = self._mass_blocks
+        return LinkKinematics(R, o, axes, inertia)
+
+    @staticmethod
+    def link_motion(kin: LinkKinematics, qd: np.ndarray, a_0: np.ndarray) -> LinkMotion:
+        """Forward recursion of the RNEA in base coordinates at ``q'' = 0`` (Featherstone 2008, sec. 5.3, the
+        form in base coordinates): ``V_i = V_{i-1} + s_i q_i'``, ``A_i = A_{i-1} + V_i x s_i q_i'``
+        (``s_i' = V_i x s_i``: the axis is fixed in link i), ``V_0 = 0``, ``A_0 = a_0`` (``[0; g e_z]`` puts
+        gravity in, as a base accelerating upwards). Each recursion is a cumulative sum over the chain.
+        """
+        sq = kin.axes * qd[:6, None]
+        V = np.cumsum(sq, axis=0)
+        A = a_0 + np.cumsum(np.einsum("ijk,nj,nk->ni", _X_M, V, sq), axis=0)
+        return LinkMotion(V, A)
+
+    def _rnea(self, kin: LinkKinematics, qd: np.ndarray) -> np.ndarray:
+        """Bias torques C_L(q, q') q_L' + g(q) of the links: the RNEA (Featherstone 2008, sec. 5.3) at q'' = 0.
+
+        Backward recursion as a reverse sum: link i needs the spatial force ``F_i = I_i A_i + V_i x* I_i V_i``
+        (the Newton-Euler equation in spatial form, Featherstone 2008, ch. 2), joint i carries its subtree: ``tau_i = s_i . sum_{j >= i} F_j``.
+        """
+        a_0 = np.array([0.0, 0.0, 0.0, 0.0, 0.0, self.g])
+        mo = self.link_motion(kin, qd, a_0)
+        IV = (kin.inertia @ mo.V[:, :, None])[:, :, 0]
+        F = (kin.inertia @ mo.A[:, :, None])[:, :, 0] + np.einsum("ijk,nj,nk->ni", _X_F, mo.V, IV)
+        return np.einsum("ix,ix->i", kin.axes, _reverse_cumsum(F))
+
+    @staticmethod
+    def _crba(kin: LinkKinematics) -> np.ndarray:
+        """Link part of M by the composite-rigid-body algorithm (Featherstone 2008, sec. 6.2): the composite
+        inertia of the subtree of link k, ``I^c_k = sum_{i >= k} I_i``, gives ``M_jk = s_j^T I^c_k s_k`` for
+        ``j <= k`` (M symmetric)."""
+        F = (_reverse_cumsum(kin.inertia) @ kin.axes[:, :, None])[:, :, 0]
+        M = np.where(_UPPER, kin.axes @ F.T, 0.0)  # M[j, k] = s_j . (I^c_k s_k), j <= k
+        return M + np.triu(M, 1).T
+
+    def link_bias_torques(self, q: np.ndarray, qd: np.ndarray) -> np.ndarray:
+        """C_L(q, q') q_L' + g(q) (6,) [N m]: the RNEA at q'' = 0 (only the link angles and rates enter)."""
+        return self._rnea(self.link_kinematics(q), np.asarray(qd, float))
+
+    def body_jacobian_rate(self, q: np.ndarray, qd: np.ndarray) -> np.ndarray:
+        """J_b'(q, q') q' (6,) for the body Jacobian J_b = blockdiag(R_06^T, R_06^T) J (twists [v; omega]).
+
+        Frame 6's spatial velocity ``[w; v_0]`` and acceleration ``[w'; a_0]`` at ``q'' = 0`` (``link_motion``
+        without gravity) give its origin p: ``p' = v_0 + w x p``, ``p'' = a_0 + w' x p + w x p'``
+        (spatial to classical acceleration, Featherstone 2008, ch. 2). ``V_b = [R^T p'; R^T w]`` with ``R' = [w] R`` gives
+        ``V_b' = [R^T p'' - w_b x v_b; R^T w']`` (w_b, v_b the parts of V_b), which at ``q'' = 0`` is
+        ``J_b' q'``.
+        """
+        kin = self.link_kinematics(q)
+        mo = self.link_motion(kin, np.asarray(qd, float), np.zeros(6))
+        p = kin.o[5]
+        w, w_dot = mo.V[5, :3], mo.A[5, :3]
+        p_dot = mo.V[5, 3:] + _cross3(w, p)
+        p_ddot = mo.A[5, 3:] + _cross3(w_dot, p) + _cross3(w, p_dot)
+        Rt = kin.R[5].T
+        v_b, w_b = Rt @ p_dot, Rt @ w
+        return np.concatenate([Rt @ p_ddot - _cross3(w_b, v_b), Rt @ w_dot])
+
     @staticmethod
     def _links(q: np.ndarray) -> np.ndarray:
         q = np.asarray(q, dtype=float)
@@ -213,9 +369,9 @@ class UR5Flexible(MechanicalModel):
 
     # --- the model contract ---------------------------------------------------------------------
     def mass_matrix(self, q: np.ndarray) -> np.ndarray:
-        """M(q) = blockdiag(link inertia matrix (6 x 6), J_m) (7 x 7) [kg m^2]."""
+        """M(q) = blockdiag(link inertia matrix (6 x 6, CRBA), J_m) (7 x 7) [kg m^2]."""
         M = np.zeros((7, 7))
-        M[:6, :6] = self._link_mass_matrix(self._links(q)[None, :])[0]
+        M[:6, :6] = self._crba(self.link_kinematics(q))
         M[6, 6] = self.J_m
         return M
 
@@ -232,9 +388,8 @@ class UR5Flexible(MechanicalModel):
         return float(self.g * self._m @ self.com_positions(q)[:, 2])
 
     def gravity(self, q: np.ndarray) -> np.ndarray:
-        """Gravity torques g(q) = sum_i m_i g Jv_i^T e_z (6 entries) [N m]."""
-        _, _, Jv, _ = self._jacobians(self._links(q)[None, :])
-        return self.g * np.einsum("i,ij->j", self._m, Jv[0, :, :, 2])
+        """Gravity torques g(q) = sum_i m_i g Jv_i^T e_z (6 entries) [N m], by the RNEA at rest."""
+        return self._rnea(self.link_kinematics(q), np.zeros(6))
 
     def transmission_torque(self, q: np.ndarray, qd: np.ndarray) -> float:
         """Torque of the joint-1 spring-damper on the link, K (theta1 - q1) + C (theta1' - q1') [N m]."""
@@ -250,6 +405,21 @@ class UR5Flexible(MechanicalModel):
         f[0] -= tau
         f[6] = tau
         return f
+
+    def accelerations(self, q: np.ndarray, qd: np.ndarray, u: np.ndarray) -> np.ndarray:
+        """Forward dynamics q'' = M^-1 (H u - C q' - forces), M by the CRBA and C q' + g by the RNEA on one
+        evaluation of the kinematics."""
+        q = np.asarray(q, dtype=float)
+        qd = np.asarray(qd, dtype=float)
+        kin = self.link_kinematics(q)
+        tau = self.transmission_torque(q, qd)
+        rhs = _H @ np.asarray(u, dtype=float)
+        rhs[:6] -= self._rnea(kin, qd)
+        rhs[0] += tau
+        qdd = np.empty(7)
+        qdd[:6] = np.linalg.solve(self._crba(kin), rhs[:6])
+        qdd[6] = (rhs[6] - tau) / self.J_m
+        return qdd
 
     def input_matrix(self, q: np.ndarray) -> np.ndarray:
         """H (7 x 6): u[0] on theta1 (motor 1), u[i] on q_{i+1} for i = 1..5."""
@@ -297,4 +467,4 @@ class UR5Flexible(MechanicalModel):
                 "x_dot": float(v[0]), "y_dot": float(v[1]), "z_dot": float(v[2])}
 
 
-__all__ = ["UR5Flexible"]
+__all__ = ["LinkKinematics", "LinkMotion", "UR5Flexible"]

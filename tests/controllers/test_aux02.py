@@ -7,8 +7,8 @@ import pytest
 from numpy.testing import assert_allclose
 from scipy.linalg import expm
 
-from repro.controllers.aux02 import (Aux02, ad, adjoint, auxiliary_law, body_jacobian, body_jacobian_rate,
-                                     hat, inner_loop, log_se3, task_state)
+from repro.controllers.aux02 import (Aux02, ad, adjoint, auxiliary_law, body_jacobian, hat, inner_loop, log_se3,
+                                     task_state)
 from repro.models.ur5_flexible import UR5Flexible
 from repro.trajectories.line_se3 import LineSE3
 
@@ -40,17 +40,24 @@ def test_adjoint_and_ad() -> None:
     assert_allclose(_twist_matrix(ad(V) @ W), bracket, atol=1e-12)
 
 
+def _body_jacobian_rate_fd(model: UR5Flexible, q: np.ndarray, qd: np.ndarray, h: float = 1e-6) -> np.ndarray:
+    """J_b' q' by a central difference of body_jacobian along q' (the route the inner loop used before)."""
+    return (body_jacobian(model, q + h * qd) - body_jacobian(model, q - h * qd)) / (2 * h) @ qd[:6]
+
+
 def test_body_jacobian_rate_matches_finite_differences() -> None:
+    """The model's J_b' q' (forward Newton-Euler recursion) equals a central difference of aux02's J_b."""
     model = UR5Flexible()
-    q = np.array([0.2, -0.4, -1.0, 0.5, 0.7, 0.1, 0.2])
-    qd = np.array([0.3, -0.2, 0.5, 0.1, -0.4, 0.2, 0.3])
-    h = 1e-6
-    Jd = (body_jacobian(model, q + h * qd) - body_jacobian(model, q - h * qd)) / (2 * h)
-    assert_allclose(body_jacobian_rate(model, q, qd), Jd @ qd[:6], rtol=1e-6, atol=1e-9)
+    rng = np.random.default_rng(11)
+    for _ in range(10):
+        q, qd = rng.uniform(-np.pi, np.pi, 7), rng.uniform(-2.0, 2.0, 7)
+        assert_allclose(model.body_jacobian_rate(q, qd), _body_jacobian_rate_fd(model, q, qd), rtol=1e-6,
+                        atol=1e-8)
 
 
 def test_inner_loop_gives_the_commanded_body_acceleration_on_the_rigid_arm() -> None:
-    """Away from singularities and without damping, the rigid arm under (1) has V_b' = eta."""
+    """Away from singularities and without damping, the rigid arm under (1) has V_b' = eta; the arm's
+    response is computed by a second route (complex-step Coriolis matrix, J_b' by finite differences)."""
     model = UR5Flexible()
     q = np.array([0.2, -0.4, -1.0, 0.5, 0.7, 0.1, 0.2])
     qd = np.array([0.3, -0.2, 0.5, 0.1, -0.4, 0.2, 0.3])
@@ -60,7 +67,7 @@ def test_inner_loop_gives_the_commanded_body_acceleration_on_the_rigid_arm() -> 
     rigid_qd = np.concatenate([qd[:6], [qd[0]]])
     h = model.coriolis_matrix(q, rigid_qd)[:6, :6] @ qd[:6] + model.gravity(q)
     qdd = np.linalg.solve(M_r, tau - h)
-    assert_allclose(J_b @ qdd + body_jacobian_rate(model, q, qd), eta, rtol=1e-8, atol=1e-9)
+    assert_allclose(J_b @ qdd + _body_jacobian_rate_fd(model, q, qd), eta, rtol=1e-7, atol=1e-8)
 
 
 def test_law_vanishes_on_the_target_at_rest() -> None:

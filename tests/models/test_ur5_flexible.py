@@ -11,6 +11,7 @@ from numpy.testing import assert_allclose
 from omegaconf import OmegaConf
 from scipy.integrate import solve_ivp
 
+from repro.models.base import MechanicalModel
 from repro.models.ur5_flexible import UR5Flexible
 
 CONF = Path(__file__).resolve().parents[2] / "conf" / "model" / "ur5_flexible.yaml"
@@ -101,6 +102,81 @@ def test_mdot_minus_two_c_is_skew(model: UR5Flexible) -> None:
         Mdot = np.einsum("kij,k->ij", model.mass_matrix_derivatives(q), qd)
         S = Mdot - 2.0 * model.coriolis_matrix(q, qd)
         assert_allclose(S, -S.T, atol=1e-12)
+
+
+def test_crba_mass_matrix_equals_the_jacobian_formula(model: UR5Flexible) -> None:
+    """M by the composite-rigid-body algorithm equals sum_i m_i Jv_i^T Jv_i + Jw_i^T R_i I_i R_i^T Jw_i, the
+    reference that mass_matrix_derivatives differentiates (relative 1e-12)."""
+    rng = np.random.default_rng(7)
+    for _ in range(N_SAMPLES):
+        q, _ = random_state(rng)
+        ref = model._link_mass_matrix(q[None, :6])[0]
+        M = model.mass_matrix(q)[:6, :6]
+        assert_allclose(M, ref, rtol=0, atol=1e-12 * np.abs(ref).max())
+        assert_allclose(M, M.T, rtol=0, atol=0)
+
+
+def _gravity_from_com_jacobians(model: UR5Flexible, q: np.ndarray) -> np.ndarray:
+    """g(q) = sum_i m_i g Jv_i^T e_z with Jv_i[:, j] = z_{j-1} x (p_ci - o_{j-1}) (j <= i), from the public
+    kinematics (a route the RNEA does not share)."""
+    T = model.forward_kinematics(q)
+    z = [np.array([0.0, 0.0, 1.0])] + [t[:3, 2] for t in T[:5]]
+    o = [np.zeros(3)] + [t[:3, 3] for t in T[:5]]
+    p_c = model.com_positions(q)
+    g = np.zeros(6)
+    for i in range(6):
+        for j in range(i + 1):
+            g[j] += model.masses[i] * model.g * np.cross(z[j], p_c[i] - o[j])[2]
+    return g
+
+
+def test_rnea_bias_equals_complex_step_coriolis_and_gravity(model: UR5Flexible) -> None:
+    """C_L q' + g by the RNEA equals the Christoffel (complex-step dM) C q' plus g from the centre-of-mass
+    Jacobians, to 1e-10 relative, at random states (the motor velocity does not enter)."""
+    rng = np.random.default_rng(8)
+    for _ in range(N_SAMPLES):
+        q, qd = random_state(rng)
+        ref = model.coriolis_matrix(q, qd)[:6, :6] @ qd[:6] + _gravity_from_com_jacobians(model, q)
+        bias = model.link_bias_torques(q, qd)
+        assert_allclose(bias, ref, rtol=0, atol=1e-10 * np.abs(ref).max())
+        assert_allclose(model.coriolis_matrix(q, qd)[6], 0.0, atol=0)
+        assert_allclose(model.gravity(q), _gravity_from_com_jacobians(model, q), rtol=0, atol=1e-12)
+
+
+def test_fast_accelerations_equal_the_generic_route(model: UR5Flexible) -> None:
+    """accelerations (CRBA + RNEA on one kinematics pass) equals MechanicalModel's
+    M^-1 (H u - C q' - forces) with the complex-step C (relative 1e-10)."""
+    rng = np.random.default_rng(9)
+    for mdl in (model, UR5Flexible(K=1e11, C=1e4)):
+        for _ in range(20):
+            q, qd = random_state(rng)
+            u = rng.uniform(-5.0, 5.0, size=6)
+            ref = MechanicalModel.accelerations(mdl, q, qd, u)
+            assert_allclose(mdl.accelerations(q, qd, u), ref, rtol=0, atol=1e-10 * np.abs(ref).max())
+
+
+def _complex_body_jacobian(model: UR5Flexible, links: np.ndarray) -> np.ndarray:
+    """J_b = [R^T z_{j-1} x (p - o_{j-1}); R^T z_{j-1}] of frame 6 from the (complex-safe) DH frames."""
+    T = model._frames(links[None, :])[0]
+    z = np.vstack([[0.0, 0.0, 1.0], T[:5, :3, 2]])
+    o = np.vstack([[0.0, 0.0, 0.0], T[:5, :3, 3]])
+    Rt = T[5, :3, :3].T  # plain transpose: complex-step differentiation needs no conjugate
+    return np.vstack([Rt @ np.cross(z, T[5, :3, 3] - o).T, Rt @ z.T])
+
+
+def test_body_jacobian_rate_equals_the_complex_step_rate(model: UR5Flexible) -> None:
+    """J_b' q' from the Newton-Euler forward recursion equals Im J_b(q + i h q') q' / h (relative 1e-10)."""
+    rng = np.random.default_rng(10)
+    step = 1e-30
+    for _ in range(N_SAMPLES):
+        q, qd = random_state(rng)
+        Jb = _complex_body_jacobian(model, q[:6].astype(complex) + 1j * step * qd[:6])
+        assert_allclose(Jb.real, np.vstack([model.forward_kinematics(q)[5][:3, :3].T @ model.jacobian(q)[:3],
+                                            model.forward_kinematics(q)[5][:3, :3].T @ model.jacobian(q)[3:]]),
+                        atol=1e-14)
+        ref = Jb.imag / step @ qd[:6]
+        assert_allclose(model.body_jacobian_rate(q, qd), ref, rtol=0, atol=1e-10 * np.abs(ref).max())
+    assert_allclose(model.body_jacobian_rate(q, np.zeros(7)), 0.0, atol=0)
 
 
 def test_gravity_is_the_gradient_of_the_potential(model: UR5Flexible) -> None:
