@@ -314,8 +314,8 @@ class UR5Flexible(MechanicalModel):
         inertia of the subtree of link k, ``I^c_k = sum_{i >= k} I_i``, gives ``M_jk = s_j^T I^c_k s_k`` for
         ``j <= k`` (M symmetric)."""
         F = (_reverse_cumsum(kin.inertia) @ kin.axes[:, :, None])[:, :, 0]
-        M = np.where(_UPPER, kin.axes @ F.T, 0.0)  # M[j, k] = s_j . (I^c_k s_k), j <= k
-        return M + np.triu(M, 1).T
+        P = kin.axes @ F.T  # P[j, k] = s_j . (I^c_k s_k), M[j, k] for j <= k
+        return np.where(_UPPER, P, P.T)
 
     def link_bias_torques(self, q: np.ndarray, qd: np.ndarray) -> np.ndarray:
         """C_L(q, q') q_L' + g(q) (6,) [N m]: the RNEA at q'' = 0 (only the link angles and rates enter)."""
