@@ -297,10 +297,11 @@ class UR5Flexible(MechanicalModel):
         return LinkMotion(V, A)
 
     def _rnea(self, kin: LinkKinematics, qd: np.ndarray) -> np.ndarray:
-        """Bias torques C_L(q, q') q_L' + g(q) of the links: the RNEA (Featherstone 2008, sec. 5.3) at q'' = 0.
+        """Bias torques C_L(q, q') q_L' + g(q) of the links: the RNEA (Featherstone 2008, sec. 5.3), q'' = 0.
 
         Backward recursion as a reverse sum: link i needs the spatial force ``F_i = I_i A_i + V_i x* I_i V_i``
-        (the Newton-Euler equation in spatial form, Featherstone 2008, ch. 2), joint i carries its subtree: ``tau_i = s_i . sum_{j >= i} F_j``.
+        (the Newton-Euler equation in spatial form, Featherstone 2008, ch. 2); joint i carries its
+        subtree: ``tau_i = s_i . sum_{j >= i} F_j``.
         """
         a_0 = np.array([0.0, 0.0, 0.0, 0.0, 0.0, self.g])
         mo = self.link_motion(kin, qd, a_0)
@@ -326,9 +327,9 @@ class UR5Flexible(MechanicalModel):
 
         Frame 6's spatial velocity ``[w; v_0]`` and acceleration ``[w'; a_0]`` at ``q'' = 0`` (``link_motion``
         without gravity) give its origin p: ``p' = v_0 + w x p``, ``p'' = a_0 + w' x p + w x p'``
-        (spatial to classical acceleration, Featherstone 2008, ch. 2). ``V_b = [R^T p'; R^T w]`` with ``R' = [w] R`` gives
-        ``V_b' = [R^T p'' - w_b x v_b; R^T w']`` (w_b, v_b the parts of V_b), which at ``q'' = 0`` is
-        ``J_b' q'``.
+        (spatial to classical acceleration, Featherstone 2008, ch. 2). ``V_b = [R^T p'; R^T w]`` with
+        ``R' = [w] R`` gives ``V_b' = [R^T p'' - w_b x v_b; R^T w']`` (w_b, v_b the parts of V_b), which at
+        ``q'' = 0`` is ``J_b' q'``.
         """
         kin = self.link_kinematics(q)
         mo = self.link_motion(kin, np.asarray(qd, float), np.zeros(6))
