@@ -260,6 +260,7 @@ class UR5Flexible(MechanicalModel):
         Mw = np.einsum("bijx,bixy,biky->bjk", Jw, Ib, Jw)
         return Mv + Mw
 
+    # --- dynamics by spatial recursions (real, one configuration) -----------------------------
     def link_kinematics(self, q: np.ndarray) -> LinkKinematics:
         """Frames, joint axes and spatial link inertias at q (6 or 7 entries).
 
