@@ -6,7 +6,9 @@ the committed resolution). A stale or unregenerable figure, claim or data file f
 compared to 1e-4 relative, and absolutely to 1e-6 of the column's size but never below 1e-12: some
 columns are rounding-level by construction (penafernandez_dcsv's printed fig. 6 formula, ~1e-14), and
 their last digits follow the BLAS build and thread count. Wall-clock columns (the MPC's step times) are
-measurements of the machine, not results, and are not compared.
+measurements of the machine, not results, and are not compared; nor is the MPC's cross-check column
+``mpc_highs_rel_diff``, the relative difference of two solvers' optima (~1e-8, each solver's own
+tolerance: it moves with any change of floating-point order in the LP data; tests/controllers/test_lpv_mpc.py bounds it).
 """
 
 from __future__ import annotations
@@ -22,8 +24,9 @@ import pytest
 
 ROOT = Path(__file__).resolve().parents[1]
 PAPERS = sorted(p.stem for p in (ROOT / "conf" / "paper").glob("*.yaml") if p.stem != "all")
-#: columns that are wall-clock measurements (the MPC's per-step times), not results: not compared
-TIMINGS = ("wall", "solve_time")
+#: columns that are wall-clock measurements (the MPC's per-step times), not results, and the two MPC
+#: solvers' difference at their tolerances (module docstring): not compared
+TIMINGS = ("wall", "solve_time", "highs_rel_diff")
 
 
 def _claims(metrics: dict) -> dict:
