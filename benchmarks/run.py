@@ -1,12 +1,20 @@
-"""Benchmark: wall time of each experiment and of whole papers, written as a table (not a test).
+"""Benchmark: wall time of each experiment, of whole papers cold and warm, and of a sweep (not a test).
 
-    python benchmarks/run.py [paper ...]      # default: every paper in conf/paper/
+    python benchmarks/run.py
 
-Each paper is run once through the ``repro`` command into a temporary folder, with an empty cache; the
-table gives the command's wall time (start-up, composition and report included) and each experiment's own
-wall time, simulated time and number of evaluations of the dynamics, as recorded in metrics.json and
-data/; each paper is then rerun on the cache it filled (warm: nothing changed). ``repro paper=all`` is timed
-warm on that cache and cold on an empty one. The MPC's time per step is a benchmark of its own: ``benchmarks/mpc.py``.
+``repro paper=all`` is run once into a temporary folder with an empty cache (cold); the table gives each
+experiment's own wall time, simulated time and number of evaluations of the dynamics, as recorded in
+metrics.json and data/. Then, on the cache and the folders it filled:
+
+* ``repro paper=all`` again (warm, nothing changed: every folder is current and left alone);
+* ``repro paper=<key>`` for each paper (warm);
+* ``repro paper=all`` after one claim's tolerance changed (in a copy of the tree, so the repository is
+  not edited; the copy's code, configs and cache are the same): only that paper's report is rewritten;
+* a 4-job sweep, serial and on 2 joblib workers (cache off).
+
+Writes ``benchmarks/results.md`` (the tables) and ``benchmarks/results.json`` (the same numbers, for a
+script comparing two benchmarks). The MPC's time per step is ``benchmarks/mpc.py``'s, the UR5 model
+terms' ``benchmarks/model_terms.py``'s.
 """
 
 from __future__ import annotations
@@ -14,6 +22,7 @@ from __future__ import annotations
 import json
 import os
 import platform
+import shutil
 import subprocess
 import sys
 import tempfile
@@ -24,21 +33,42 @@ from pathlib import Path
 ROOT = Path(__file__).resolve().parents[1]
 
 
-def run_paper(key: str, cache_dir: Path | None = None) -> tuple[float, dict, Path]:
-    """Run one paper (``key`` may be ``all``); (wall seconds, metrics, folder).
-
-    Without ``cache_dir`` the cache is off (every experiment computed)."""
-    out = Path(tempfile.mkdtemp(prefix="repro-bench-"))
-    cache = [f"cache_dir={cache_dir}"] if cache_dir else ["cache=false"]
+def run_paper(key: str, cache_dir: Path, out: Path, cwd: Path = ROOT) -> tuple[float, str]:
+    """Run one paper (``key`` may be ``all``) into ``out``; (wall seconds, stderr)."""
+    env = {**os.environ, "PYTHONPATH": str(cwd)}
     start = time.perf_counter()
     proc = subprocess.run([sys.executable, "-m", "repro.cli", f"paper={key}", f"results_dir={out}",
-                           *cache], cwd=ROOT, capture_output=True, text=True)
+                           f"cache_dir={cache_dir}"], cwd=cwd, capture_output=True, text=True, env=env)
     wall = time.perf_counter() - start
     if proc.returncode not in (0, 1, 3):  # 1: a claim failed, 3: an experiment not ok (both reported)
         raise SystemExit(f"{key}: repro failed ({proc.returncode}):\n{proc.stderr[-2000:]}")
-    if key == "all":
-        return wall, {}, out
-    return wall, json.loads((out / key / "metrics.json").read_text()), out / key
+    return wall, proc.stderr
+
+
+def unchanged(stderr: str) -> int:
+    """How many folders the run found current (left alone)."""
+    return stderr.count(": unchanged (every input and Result as when it was written")
+
+
+def tree_copy() -> Path:
+    """The repository's code, configs and papers in a temporary folder (no results, caches, .git)."""
+    copy = Path(tempfile.mkdtemp(prefix="repro-bench-tree-")) / "repro"
+    shutil.copytree(ROOT, copy, ignore=shutil.ignore_patterns(
+        ".git", "results", ".repro-cache", "outputs", "multirun", ".ci-venv", "*.egg-info", "__pycache__"))
+    return copy
+
+
+def change_a_tolerance(tree: Path, key: str) -> str:
+    """Widen the first relative tolerance of ``key``'s claims in ``tree``; the line changed."""
+    path = tree / "papers" / key / "claims.yaml"
+    lines = path.read_text().splitlines(keepends=True)
+    for i, line in enumerate(lines):
+        if line.strip().startswith("rel:"):
+            value = float(line.split(":", 1)[1].split("#")[0])
+            lines[i] = line.replace(line.split(":", 1)[1].split("#")[0].strip(), repr(value * 1.2), 1)
+            path.write_text("".join(lines))
+            return lines[i].strip()
+    raise SystemExit(f"{key}: no relative tolerance to change")
 
 
 SWEEP = ("experiment=fig5", "model.k=0.2,0.46,1,5")
@@ -63,26 +93,26 @@ def _machine() -> dict:
             "load_1min": os.getloadavg()[0]}
 
 
-def main(keys: list[str]) -> None:
-    """Run the papers; write benchmarks/results.md (the table) and benchmarks/results.json (the same
-    numbers for a script comparing two benchmarks)."""
-    keys = keys or sorted(p.stem for p in (ROOT / "conf" / "paper").glob("*.yaml") if p.stem != "all")
+def main() -> None:
+    """Run the benchmark (module docstring); write benchmarks/results.md and benchmarks/results.json."""
+    keys = sorted(p.stem for p in (ROOT / "conf" / "paper").glob("*.yaml") if p.stem != "all")
     machine = _machine()
     lines = ["# Benchmark", "",
              f"{machine['date']}, {machine['processor']}, Python {machine['python']}, {machine['cores']} cores, "
              f"OPENBLAS_NUM_THREADS={machine['openblas_threads']}, load {machine['load_1min']:.2f} at the start; "
              "one run each (`python benchmarks/run.py`).", "",
-             "MPC time per step: [mpc.md](mpc.md) (`python benchmarks/mpc.py`).", "",
+             "MPC time per step: [mpc.md](mpc.md) (`python benchmarks/mpc.py`); the UR5's model terms: "
+             "[model_terms.md](model_terms.md).", "",
              "| paper | experiment | status | simulated [s] | wall [s] | evaluations | wall per simulated s |",
              "|---|---|---|---|---|---|---|"]
     record: dict = {"machine": machine, "experiments": [], "papers": {}, "all": {}, "sweep": {}}
     cache_dir = Path(tempfile.mkdtemp(prefix="repro-bench-cache-"))
+    out = Path(tempfile.mkdtemp(prefix="repro-bench-out-"))
+    cold_all, _ = run_paper("all", cache_dir, out)
     for key in keys:
-        wall, metrics, folder = run_paper(key, cache_dir)
-        warm, _, _ = run_paper(key, cache_dir)
-        record["papers"][key] = {"cold_s": round(wall, 2), "warm_s": round(warm, 2)}
+        metrics = json.loads((out / key / "metrics.json").read_text())
         for name, e in metrics["experiments"].items():
-            meta = json.loads((folder / "data" / f"{name}.json").read_text())
+            meta = json.loads((out / key / "data" / f"{name}.json").read_text())
             evals = meta.get("scalars", {}).get("n_evaluations", "-")
             rate = e["wall_s"] / e["sim_s"] if e["sim_s"] else float("nan")
             record["experiments"].append({"paper": key, "experiment": name, "status": e["status"],
@@ -90,16 +120,26 @@ def main(keys: list[str]) -> None:
                                           "evaluations": evals, "wall_per_sim_s": rate})
             lines.append(f"| {key} | {name} | {e['status']} | {e['sim_s']:.3g} | {e['wall_s']:.2f} | "
                          f"{evals} | {rate:.3f} |")
-    lines += ["", "| paper | `repro paper=<key>` cold [s] | warm, nothing changed [s] |", "|---|---|---|"]
-    lines += [f"| {key} | {v['cold_s']:.1f} | {v['warm_s']:.1f} |" for key, v in record["papers"].items()]
-    warm, _, _ = run_paper("all", cache_dir)
-    cold_all, _, _ = run_paper("all", Path(tempfile.mkdtemp(prefix="repro-bench-cache-all-")))
-    record["all"] = {"cold_s": round(cold_all, 2), "warm_s": round(warm, 2),
-                     "cold_sum_of_papers_s": round(sum(v["cold_s"] for v in record["papers"].values()), 2)}
-    lines += ["", "| `repro paper=all` | wall [s] |", "|---|---|",
-              f"| cold (empty cache) | {cold_all:.1f} |",
-              f"| cold, the papers one by one (sum of the above) | {record['all']['cold_sum_of_papers_s']:.1f} |",
-              f"| warm (nothing changed) | {warm:.1f} |"]
+    warm_all, err = run_paper("all", cache_dir, out)
+    warm_current = unchanged(err)
+    for key in keys:
+        warm, err = run_paper(key, cache_dir, out)
+        record["papers"][key] = {"warm_s": round(warm, 2), "left_alone": unchanged(err) == 1}
+    tree = tree_copy()
+    changed_line = change_a_tolerance(tree, keys[-1])
+    tol_all, err = run_paper("all", cache_dir, out, cwd=tree)
+    shutil.rmtree(tree.parent, ignore_errors=True)
+    record["all"] = {"cold_s": round(cold_all, 2), "warm_s": round(warm_all, 2), "warm_left_alone": warm_current,
+                     "tolerance_changed_s": round(tol_all, 2), "tolerance_changed_left_alone": unchanged(err),
+                     "tolerance_changed": f"{keys[-1]}: {changed_line}"}
+    lines += ["", "| `repro paper=<key>`, warm (nothing changed) | wall [s] | folder left alone |", "|---|---|---|"]
+    lines += [f"| {key} | {v['warm_s']:.2f} | {'yes' if v['left_alone'] else 'no'} |"
+              for key, v in record["papers"].items()]
+    lines += ["", "| `repro paper=all` | wall [s] | folders left alone |", "|---|---|---|",
+              f"| cold (empty cache) | {cold_all:.1f} | - |",
+              f"| warm (nothing changed) | {warm_all:.2f} | {warm_current} of {len(keys)} |",
+              f"| one claim's tolerance changed ({keys[-1]}: `{changed_line}`) | {tol_all:.2f} | "
+              f"{record['all']['tolerance_changed_left_alone']} of {len(keys)} |"]
     serial = run_sweep([])
     parallel = run_sweep(["hydra/launcher=joblib", "hydra.launcher.n_jobs=2"])
     record["sweep"] = {"overrides": list(SWEEP), "serial_s": round(serial, 2), "joblib_2_s": round(parallel, 2),
@@ -115,4 +155,4 @@ def main(keys: list[str]) -> None:
 
 
 if __name__ == "__main__":
-    main(sys.argv[1:])
+    main()

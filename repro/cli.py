@@ -34,7 +34,7 @@ from repro.errors import EXIT_BAD_INPUT, EXIT_INTERNAL, EXIT_INTERRUPTED, EXIT_O
 from repro.figure_store import FigureStore
 from repro.plan import Plan, make_plan
 from repro.plan_memo import PlanMemo
-from repro.preflight import check_overrides, check_writable, hydra_message, overrides_of
+from repro.preflight import check_overrides, check_syntax, check_writable, hydra_message, overrides_of
 from repro.report_stamp import ReportStamps
 from repro.results import Result
 from repro.runner import DoneFn, Ran, execute, execute_all
@@ -336,10 +336,11 @@ def main() -> None:
         if len(modes) > 1:
             raise UserError(f"{' and '.join(modes)} cannot be given together: choose one")
         register()
-        if flags.get("multirun") and not any(flags.get(f) for f in _NOT_A_RUN):
-            # every job of a sweep composes before the first starts; a single run's config is composed
-            # by hydra.main itself, whose errors are mapped below to the same one line (exit 2)
-            check_overrides(CONF_DIR, overrides, True)
+        if not any(flags.get(f) for f in _NOT_A_RUN):
+            if flags.get("multirun"):  # every job of a sweep composes before the first starts
+                check_overrides(CONF_DIR, overrides, True)
+            else:  # hydra.main composes a single run itself; its errors are mapped below (exit 2)
+                check_syntax(overrides)
         # Hydra then raises instead of printing its own report and exiting 1; the cases are mapped below
         os.environ["HYDRA_FULL_ERROR"] = "1"
         _hydra_main()

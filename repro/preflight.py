@@ -1,7 +1,8 @@
 """Checks before any work: the command line composes, and the output folders can be written.
 
-``check_overrides`` composes the command line's overrides with Hydra's compose API, exactly as
-``hydra.main`` is about to (every job of a sweep), and turns Hydra's and OmegaConf's multi-line errors
+``check_overrides`` composes a sweep's overrides with Hydra's compose API, exactly as ``hydra.main`` is
+about to (every job, before the first starts); a single run's are only parsed (``check_syntax``), since
+``hydra.main`` composes them at once and the command line maps its errors the same way. Both turn Hydra's and OmegaConf's multi-line errors
 into one ``UserError`` line that names the key: ``model.k=abc``, ``model.kk=1``, ``~model.k``,
 ``integrator=nosuch``, ``cache=maybe``, ``experiment=fig3,fig4`` without ``-m`` all exit 2 before any
 work. ``check_writable`` refuses a ``results_dir`` (and, with the cache on, a ``cache_dir``) that cannot be
@@ -121,6 +122,12 @@ def jobs_to_check(overrides: list[str], multirun: bool) -> list[list[str]]:
             if job not in checks:
                 checks.append(job)
     return checks
+
+
+def check_syntax(overrides: list[str]) -> None:
+    """Every override parses (a UserError naming the one that does not); what a single run checks before
+    ``hydra.main``, which then composes them itself and whose errors are mapped the same way."""
+    _parse(overrides)
 
 
 def check_overrides(conf_dir: Path, overrides: list[str], multirun: bool, config_name: str = "config") -> None:
