@@ -46,6 +46,7 @@ from typing import Any, Sequence
 
 import numpy as np
 
+from repro.analysis.compiled_lp import ClarabelLP, CompiledLP, HighsLP, LPData, LPSolver, highs_optimum
 from repro.analysis.lpv import barycentric, discretize, scheduling_bounds
 from repro.analysis.polya import implied_rows, multinomial, polya_cvxpy_constraints, polya_transform
 from repro.controllers.aux02 import (auxiliary_law, body_jacobian, check_gains, dls_inverse, inner_loop, pose,
@@ -53,6 +54,15 @@ from repro.controllers.aux02 import (auxiliary_law, body_jacobian, check_gains, 
 from repro.controllers.base import ContinuousLaw, ControlOutput
 
 Exponent = tuple[int, ...]
+
+SOLVERS = ("clarabel", "highs", "cvxpy")  # controller.solver (module docstring)
+
+
+def check_solver(name: str) -> str:
+    """``name`` if it is one of :data:`SOLVERS`, else a ValueError naming the key."""
+    if name not in SOLVERS:
+        raise ValueError(f"controller.solver must be one of {', '.join(SOLVERS)}, got {name!r}")
+    return name
 
 
 def _unit(n: int, i: int) -> Exponent:
@@ -88,68 +98,87 @@ def predicted_coefficients(A: Sequence[np.ndarray], B: Sequence[np.ndarray], e: 
                                           A0, B0, e0, z0, horizon, len(A))
 
 
+@dataclass(frozen=True)
+class PredictionIndex:
+    """Where the recursion of :func:`prediction_arrays` puts its terms, per stage j = 2..N (entry j - 2):
+    ``shift[i]`` the positions of ``alpha + e_i`` for the exponents alpha of stage j - 1 (multiplying by
+    theta_i), ``unit[i]`` of ``e_i``, ``pair[i][k]`` of ``e_i + e_k``; positions in the order of
+    :func:`stage_exponents`."""
+
+    n_vertices: int
+    horizon: int
+    exponents: tuple[tuple[Exponent, ...], ...]
+    shift: tuple[tuple[np.ndarray, ...], ...]
+    unit: tuple[tuple[int, ...], ...]
+    pair: tuple[tuple[tuple[int, ...], ...], ...]
+
+    @classmethod
+    def build(cls, n_vertices: int, horizon: int) -> "PredictionIndex":
+        stages = stage_exponents(n_vertices, horizon)
+        nv, shift, unit, pair = n_vertices, [], [], []
+        for j in range(1, horizon):
+            pos = {a: r for r, a in enumerate(stages[j])}
+            shift.append(tuple(np.array([pos[_add(a, _unit(nv, i))] for a in stages[j - 1]]) for i in range(nv)))
+            unit.append(tuple(pos[_unit(nv, i)] for i in range(nv)))
+            pair.append(tuple(tuple(pos[_add(_unit(nv, i), _unit(nv, k))] for k in range(nv)) for i in range(nv)))
+        return cls(nv, horizon, tuple(tuple(st) for st in stages), tuple(shift), tuple(unit), tuple(pair))
+
+
+def prediction_arrays(A: Sequence[Sequence[np.ndarray]], B: Sequence[Sequence[np.ndarray]],
+                      e: Sequence[Sequence[np.ndarray]], A0: np.ndarray, B0: np.ndarray, e0: np.ndarray,
+                      z0: np.ndarray, index: PredictionIndex) -> list[tuple[np.ndarray, np.ndarray]]:
+    """Coefficients of z_j(theta) = sum_alpha theta^alpha (Phi_alpha x + phi_alpha), j = 1..N, as arrays
+    ``(Phi (n_alpha, n_z, n_x), phi (n_alpha, n_z))`` over the exponents of stage j (order of
+    :func:`stage_exponents`); arguments as :func:`predicted_coefficients_varying`.
+
+    Recursion (7) with the parameter-dependent law (16): z_{j+1} = sum_i theta_i (A_j^[i] z_j + e_j^[i]) +
+    sum_{i,k} theta_i theta_k B_j^[i] v_j^[k]: a term theta^alpha of z_j moves to alpha + e_i, the
+    affine terms to e_i and e_i + e_k.
+    """
+    N, nv = index.horizon, index.n_vertices
+    if len(A) != N - 1 or len(B) != N - 1 or len(e) != N - 1:
+        raise ValueError(f"need vertex models for {N - 1} steps, got {len(A)}, {len(B)}, {len(e)}")
+    n_z, n_v = A0.shape[0], B0.shape[1]
+    n_x = n_v * (1 + (N - 1) * nv)
+    F = np.zeros((1, n_z, n_x))
+    F[0, :, :n_v] = B0
+    f = (A0 @ z0 + e0)[None, :]
+    out = [(F, f)]
+    for j in range(1, N):
+        Aj, Bj, ej = A[j - 1], B[j - 1], e[j - 1]
+        if not len(Aj) == len(Bj) == len(ej) == nv:
+            raise ValueError(f"step {j}: {nv} vertices expected")
+        n_alpha = len(index.exponents[j])
+        Fn, fn = np.zeros((n_alpha, n_z, n_x)), np.zeros((n_alpha, n_z))
+        for i in range(nv):
+            rows = index.shift[j - 1][i]  # distinct: alpha -> alpha + e_i is one-to-one
+            Fn[rows] += np.matmul(Aj[i], F)
+            fn[rows] += f @ Aj[i].T
+        for i in range(nv):
+            fn[index.unit[j - 1][i]] += ej[i]
+            for k in range(nv):
+                col = n_v * (1 + (j - 1) * nv + k)
+                Fn[index.pair[j - 1][i][k], :, col:col + n_v] += Bj[i]
+        F, f = Fn, fn
+        out.append((F, f))
+    return out
+
+
 def predicted_coefficients_varying(A: Sequence[Sequence[np.ndarray]], B: Sequence[Sequence[np.ndarray]],
                                    e: Sequence[Sequence[np.ndarray]], A0: np.ndarray, B0: np.ndarray,
                                    e0: np.ndarray, z0: np.ndarray, horizon: int, n_vertices: int
                                    ) -> list[dict[Exponent, tuple[np.ndarray, np.ndarray]]]:
-    """Coefficient maps of z_j(theta) = sum_alpha theta^alpha (Phi_alpha x + phi_alpha), j = 1..N.
+    """Coefficient maps of z_j(theta) = sum_alpha theta^alpha (Phi_alpha x + phi_alpha), j = 1..N
+    (:func:`prediction_arrays` keyed by exponent).
 
     ``x = [v_0, v_1^[1], ..., v_1^[n], ..., v_{N-1}^[n]]``; ``A[j - 1][i], B[j - 1][i], e[j - 1][i]``
     the vertex matrices of the step z_j -> z_{j+1} (j = 1..N-1: the vertices may move along the
     horizon, the barycentric coordinates theta being common to the steps); the first step uses the known
     ``A0, B0, e0``.
     """
-    if len(A) != horizon - 1 or len(B) != horizon - 1 or len(e) != horizon - 1:
-        raise ValueError(f"need vertex models for {horizon - 1} steps, got {len(A)}, {len(B)}, {len(e)}")
-    n_z, n_v, nv = A0.shape[0], B0.shape[1], n_vertices
-    n_x = n_v * (1 + (horizon - 1) * nv)
-    Phi = np.zeros((n_z, n_x))
-    Phi[:, :n_v] = B0
-    stages = [{(0,) * nv: (Phi, A0 @ z0 + e0)}]
-    for j in range(1, horizon):
-        Aj, Bj, ej = A[j - 1], B[j - 1], e[j - 1]
-        if not len(Aj) == len(Bj) == len(ej) == nv:
-            raise ValueError(f"step {j}: {nv} vertices expected")
-        nxt: dict[Exponent, list[np.ndarray]] = {}
-
-        def acc(key: Exponent, F: np.ndarray | None, f: np.ndarray | None) -> None:
-            cur = nxt.setdefault(key, [np.zeros((n_z, n_x)), np.zeros(n_z)])
-            if F is not None:
-                cur[0] += F
-            if f is not None:
-                cur[1] += f
-
-        for a, (F, f) in stages[-1].items():
-            for i in range(nv):
-                acc(_add(a, _unit(nv, i)), Aj[i] @ F, Aj[i] @ f)
-        for i in range(nv):
-            acc(_unit(nv, i), None, ej[i])
-            for k in range(nv):
-                col = n_v * (1 + (j - 1) * nv + k)
-                G = np.zeros((n_z, n_x))
-                G[:, col:col + n_v] = Bj[i]
-                acc(_add(_unit(nv, i), _unit(nv, k)), G, None)
-        stages.append({key: (v[0], v[1]) for key, v in nxt.items()})
-    return stages
-
-
-def highs_optimum(problem: Any) -> float:
-    """Optimum of a cvxpy LP solved by HiGHS (``scipy.optimize.linprog``) on the very data Clarabel is
-    given: cvxpy's standard form ``min c^T x, A x + s = b, s in {0}^z x R_+^l`` (no constant term in
-    the objective, as in :class:`PolyaLPVMPC`). A second solver for cross-checking each step."""
-    from scipy.optimize import linprog
-
-    data = problem.get_problem_data("CLARABEL")[0]
-    A, b, c = data["A"].tocsr(), data["b"], data["c"]
-    z = int(data["dims"].zero)
-    # feasibility tolerances tighter than HiGHS's 1e-7: the equality rows c_beta = G x + g carry the
-    # prediction maps' large entries, and a 1e-7 slack there moves the optimum by ~1e-6 (relative)
-    res = linprog(c, A_ub=A[z:], b_ub=b[z:], A_eq=A[:z] if z else None, b_eq=b[:z] if z else None,
-                  bounds=(None, None), method="highs",
-                  options={"primal_feasibility_tolerance": 1e-10, "dual_feasibility_tolerance": 1e-10})
-    if res.status != 0:
-        raise RuntimeError(f"HiGHS did not solve the MPC problem: {res.message}")
-    return float(res.fun)
+    index = PredictionIndex.build(n_vertices, horizon)
+    arrays = prediction_arrays(A, B, e, A0, B0, e0, z0, index)
+    return [{a: (F[r], f[r]) for r, a in enumerate(exps)} for exps, (F, f) in zip(index.exponents, arrays)]
 
 
 class PolyaLPVMPC:
@@ -168,20 +197,24 @@ class PolyaLPVMPC:
     dcsv_index : (int, int)
         Entries (p_1, p_2) of z bounded by the DCSV polytope; ``dcsv_radii`` (r_1, r_2) > 0;
         ``dcsv_weight`` the penalty of its slack.
+    solver : str
+        ``clarabel`` (default), ``highs`` or ``cvxpy`` (:data:`SOLVERS`, module docstring).
     """
 
     def __init__(self, n_z: int, n_v: int, n_vertices: int, horizon: int, polya_degree: int,
                  q: Sequence[float], r: Sequence[float], p: Sequence[float], v_max: float,
                  dcsv_index: tuple[int, int], dcsv_radii: tuple[float, float],
-                 dcsv_weight: float) -> None:
+                 dcsv_weight: float, solver: str = "clarabel") -> None:
         import cvxpy as cp
 
+        check_solver(solver)
         if horizon < 1:
             raise ValueError(f"controller.horizon must be >= 1, got {horizon!r}")
         if polya_degree < 0:
             raise ValueError(f"controller.polya_degree must be >= 0, got {polya_degree!r}")
         self.n_z, self.n_v, self.nv, self.N, self.N_p = n_z, n_v, n_vertices, int(horizon), int(polya_degree)
-        self.exponents = stage_exponents(n_vertices, self.N)
+        self.index = PredictionIndex.build(n_vertices, self.N)
+        self.exponents = [list(exps) for exps in self.index.exponents]
         n_x = n_v * (1 + (self.N - 1) * n_vertices)
         self.x = cp.Variable(n_x, name="v")
         # columns of x that z_j depends on: v_0 and the vertex controls v_1 .. v_{j-1}
@@ -191,6 +224,10 @@ class PolyaLPVMPC:
         self.g: list[Any] = []
         self.polya_rows: list[np.ndarray] = []  # per stage: normalised Polya weights of the exponents
         self.scales: list[np.ndarray] = []  # per stage: row scaling D of the coefficient variables
+        # eps_j >= 0 stated as rows, not as nonneg=True: cvxpy projects the returned values of variables
+        # with sign attributes onto their sign, so its problem.value would not be c^T y of the solution the
+        # solver returned (the native solvers' objective); first in the list, where cvxpy puts such rows
+        signs: list[Any] = []
         cons: list[Any] = [self.x <= v_max, self.x >= -v_max]  # U (9), a box: no |x| epigraph needed
         cost = 0
         zero = (0,) * n_vertices
@@ -222,7 +259,8 @@ class PolyaLPVMPC:
             cons.append(cp.reshape(c, n_c * n_z, order="C") == G_j @ self.x[:self.columns[j - 1]] + g_j)
             # s_j >= |W z_j(theta)| (both signs) makes s_j >= 0: no sign constraint needed
             s = cp.Variable(n_z, name=f"s_{j}")
-            eps = cp.Variable(nonneg=True, name=f"eps_{j}")
+            eps = cp.Variable(name=f"eps_{j}")
+            signs.append(eps >= 0)
             Wc = cp.multiply(c, (w / d)[None, :])
             s_row = cp.reshape(s, (1, n_z), order="C")
             cons += [Wc <= s_row, -Wc <= s_row]
@@ -246,8 +284,16 @@ class PolyaLPVMPC:
                 # affine in theta: the vertex coefficients (Polya degree 0) are already exact
                 cons += polya_cvxpy_constraints(expr, 0, normalize=True)
             cost = cost + cp.sum(rj)
-        self.problem = cp.Problem(cp.Minimize(cost), cons)
-        self._cp = cp
+        self.problem = cp.Problem(cp.Minimize(cost), signs + cons)
+        # cvxpy's DPP canonicalisation, once: the affine map parameters -> LP data (Parameters at zero
+        # meanwhile; the map does not depend on their values)
+        for par in self.problem.parameters():
+            par.value = np.zeros(par.shape)
+        self.compiled = CompiledLP.from_problem(self.problem)
+        self.solver = solver
+        self._solvers: dict[str, LPSolver] = {}
+        self._values: dict[int, np.ndarray] = {par.id: par.value for par in self.problem.parameters()}
+        self.x_value: np.ndarray | None = None  # the decisions x of the last solve
 
     def set_parameters(self, A: Sequence[np.ndarray], B: Sequence[np.ndarray], e: Sequence[np.ndarray],
                        A0: np.ndarray, B0: np.ndarray, e0: np.ndarray, z0: np.ndarray) -> None:
@@ -259,28 +305,50 @@ class PolyaLPVMPC:
                             e: Sequence[Sequence[np.ndarray]], A0: np.ndarray, B0: np.ndarray,
                             e0: np.ndarray, z0: np.ndarray) -> None:
         """Load vertex models per prediction step (``A[j - 1][i]``: step z_j -> z_{j+1}, vertex i), the
-        current model and the state into the Parameters."""
-        coeffs = predicted_coefficients_varying(A, B, e, A0, B0, e0, z0, self.N, self.nv)
-        for j, stage in enumerate(coeffs):
-            exps, T, n = self.exponents[j], self.polya_rows[j], self.columns[j]
-            F = np.stack([stage[a][0][:, :n] for a in exps])  # (exponent, entry of z, column)
-            f = np.stack([stage[a][1] for a in exps])
-            d = self.scales[j]
-            self.G[j].value = (np.einsum("ba,amk->bmk", T, F) * d[None, :, None]).reshape(-1, n)
-            self.g[j].value = ((T @ f) * d[None, :]).reshape(-1)
+        current model and the state: the values of the Parameters G_j, g_j."""
+        arrays = prediction_arrays(A, B, e, A0, B0, e0, z0, self.index)
+        for j, (F, f) in enumerate(arrays):
+            T, n, d = self.polya_rows[j], self.columns[j], self.scales[j]
+            # G_j[beta, m, k] = sum_alpha T[beta, alpha] Phi_alpha[m, k] d_m, k over the controls z_j depends on
+            G = (T @ F[:, :, :n].reshape(len(F), -1)).reshape(len(T), self.n_z, n) * d[None, :, None]
+            self._values[self.G[j].id] = G.reshape(-1, n)
+            self._values[self.g[j].id] = ((T @ f) * d[None, :]).reshape(-1)
 
-    def solve(self, solver: str = "CLARABEL", **options: Any) -> tuple[np.ndarray, dict[str, float]]:
-        """First move v_0 and statistics (wall, solver time, objective, status)."""
+    def lp_data(self) -> LPData:
+        """The LP of the loaded step as the solvers get it (:meth:`CompiledLP.data`)."""
+        return self.compiled.data(self.compiled.parameter_vector(self._values))
+
+    def _native(self, solver: str) -> LPSolver:
+        if solver not in self._solvers:
+            self._solvers[solver] = ClarabelLP() if solver == "clarabel" else HighsLP()
+        return self._solvers[solver]
+
+    def solve(self, solver: str | None = None) -> tuple[np.ndarray, dict[str, float]]:
+        """First move v_0 and statistics: ``wall`` (LP data + solve [s]), ``solve_time`` (the solver's
+        own [s]), ``objective``, ``iterations``. ``solver`` overrides the configured one for this call
+        (each solver keeps its state, e.g. HiGHS's basis, across the calls that use it)."""
+        name = self.solver if solver is None else check_solver(solver)
         start = time.perf_counter()
-        self.problem.solve(solver=solver, **options)
+        if name == "cvxpy":
+            for par in self.problem.parameters():
+                par.value = self._values[par.id]
+            self.problem.solve(solver="CLARABEL")
+            status = str(self.problem.status)
+            if self.x.value is None or status not in ("optimal", "optimal_inaccurate"):
+                raise RuntimeError(f"MPC problem not solved: {status}")
+            st = self.problem.solver_stats
+            x, objective = np.array(self.x.value), float(self.problem.value)
+            solve_time, iterations = float(st.solve_time), int(st.num_iters)
+        else:
+            sol = self._native(name).solve(self.lp_data())
+            if sol.status not in ("optimal", "optimal_inaccurate"):
+                raise RuntimeError(f"MPC problem not solved: {sol.status}")
+            x, objective = self.compiled.variable(sol.y, self.x.id).copy(), sol.objective
+            solve_time, iterations = sol.solve_time, sol.iterations
         wall = time.perf_counter() - start
-        status = str(self.problem.status)
-        if self.x.value is None or status not in ("optimal", "optimal_inaccurate"):
-            raise RuntimeError(f"MPC problem not solved: {status}")
-        stats = self.problem.solver_stats
-        solve_time = float(stats.solve_time) if stats.solve_time is not None else float("nan")
-        return np.array(self.x.value[:self.n_v]), {"wall": wall, "solve_time": solve_time,
-                                                   "objective": float(self.problem.value)}
+        self.x_value = x
+        return x[:self.n_v].copy(), {"wall": wall, "solve_time": solve_time, "objective": objective,
+                                     "iterations": float(iterations)}
 
 
 def ur5_error_model(K: float, C: float, J_m: float, K_p: float, K_d: float, rho: float,
@@ -431,10 +499,12 @@ class LPVMPC(ContinuousLaw):
     polytope: str = "task_simplex"  # task_simplex | task_nominal | rho_frozen (class docstring)
     n_nodes: int = 6  # vertices of the task simplex (n_theta = 6, as printed)
     cross_check: bool = False  # also solve each step's LP with HiGHS and log the relative difference
+    solver: str = "clarabel"  # clarabel | highs | cvxpy (module docstring)
     n_z: int = field(default=0, init=False)
 
     def __post_init__(self) -> None:
         check_gains(self.K_p, self.K_d, self.K_i, self.damping)
+        check_solver(self.solver)
         if self.K_i != 0:
             raise ValueError(f"controller.K_i: only 0 (as printed) is supported, got {self.K_i!r}")
         for name in ("sample_time", "v_max", "terminal", "dcsv_weight"):
@@ -463,7 +533,8 @@ class LPVMPC(ContinuousLaw):
         object.__setattr__(self, "_nodes", nodes)
         q = np.array([*self.q_xi, *self.q_zeta, *self.q_sigma])
         mpc = PolyaLPVMPC(8, 3, 2, int(self.horizon), int(self.polya_degree), q, [self.r] * 3,
-                          self.terminal * q, self.v_max, (6, 7), tuple(self.dcsv_radii), self.dcsv_weight)
+                          self.terminal * q, self.v_max, (6, 7), tuple(self.dcsv_radii), self.dcsv_weight,
+                          self.solver)
         object.__setattr__(self, "_rho_bounds", (lo, hi))
         object.__setattr__(self, "_mpc", mpc)
         object.__setattr__(self, "_R_d", R_d)
@@ -508,24 +579,35 @@ class LPVMPC(ContinuousLaw):
             return discretize(*ur5_error_model(m.K, m.C, m.J_m, self.K_p, self.K_d, r_j, g_j, b_j, tau_link),
                               self.sample_time, self.discretization)
 
+        node_models: dict[int, tuple[np.ndarray, np.ndarray, np.ndarray]] = {}
+
+        def node_model(i: int) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+            # node i of the task simplex; steps on the same edge share it (same inputs: computed once)
+            if i not in node_models:
+                node_models[i] = model_at(*self._nodes[i])  # type: ignore[attr-defined]
+            return node_models[i]
+
         A0, B0, e0 = model_at(rho, g, b)
         if self.polytope == "rho_frozen":
             steps = [[model_at(r_j, g, b) for r_j in (lo, hi)]] * (int(self.horizon) - 1)
         else:
-            steps = [self._task_vertices(t + j * self.sample_time, model_at) for j in range(1, int(self.horizon))]
+            steps = [self._task_vertices(t + j * self.sample_time, model_at, node_model)
+                     for j in range(1, int(self.horizon))]
         z0 = np.concatenate([s.xi[:3], (s.Ad_u - s.V_b)[:3], [m.K * (q[6] - q[0]), m.C * (qd[6] - qd[0])]])
         return {"tau": tau, "dtau_dv": (M_r @ S_b)[:, :3], "rho": rho, "lambda": lam, "steps": steps,
                 "current": (A0, B0, e0), "z0": z0}
 
-    def _task_vertices(self, t: float, model_at: Any) -> list[tuple[np.ndarray, np.ndarray, np.ndarray]]:
-        """The two vertex models of the prediction step at time t on the task simplex (class docstring)."""
+    def _task_vertices(self, t: float, model_at: Any, node_model: Any
+                       ) -> list[tuple[np.ndarray, np.ndarray, np.ndarray]]:
+        """The two vertex models of the prediction step at time t on the task simplex (class docstring):
+        ``model_at(rho, g, b)`` the discrete model at scheduled terms, ``node_model(i)`` at node i."""
         nodes = self._nodes  # type: ignore[attr-defined]
         if self.polytope == "task_nominal":
             theta = simplex_coordinates(t, self._node_times)  # type: ignore[attr-defined]
             point = model_at(*(sum(w * np.asarray(n[k], float) for w, n in zip(theta, nodes)) for k in range(3)))
             return [point, point]
         m, k = simplex_edge(t, self._node_times)  # type: ignore[attr-defined]
-        return [model_at(*nodes[m]), model_at(*nodes[k])]
+        return [node_model(m), node_model(k)]
 
     def evaluate(self, t: float, q: np.ndarray, qd: np.ndarray, z: np.ndarray) -> ControlOutput:
         """Solve the MPC at this sample and apply law (1) with eta + v_0."""
@@ -540,7 +622,7 @@ class LPVMPC(ContinuousLaw):
         stats.update({"rho": d["rho"], "lambda1": float(d["lambda"][0]),
                       "v_norm": float(np.max(np.abs(v0))), "step_wall": time.perf_counter() - start})
         if self.cross_check:  # after the step's timing
-            other = highs_optimum(self._mpc.problem)  # type: ignore[attr-defined]
+            other = highs_optimum(self._mpc.lp_data())  # type: ignore[attr-defined]
             stats["highs_rel_diff"] = abs(other - stats["objective"]) / max(1.0, abs(stats["objective"]))
         self.log[round(float(t), 9)] = stats  # type: ignore[attr-defined]
         return ControlOutput(tau, np.zeros(0))
@@ -552,7 +634,7 @@ class LPVMPC(ContinuousLaw):
         return {f"mpc_{k}": float(stats.get(k, np.nan)) for k in keys}
 
 
-__all__ = ["LPVMPC", "PolyaLPVMPC", "highs_optimum", "link_inverse_inertia", "predicted_coefficients",
+__all__ = ["LPVMPC", "PolyaLPVMPC", "SOLVERS", "check_solver", "link_inverse_inertia", "predicted_coefficients",
            "predicted_coefficients_varying", "reference_configurations", "scheduled_terms", "simplex_coordinates",
            "simplex_edge", "stage_exponents",
            "ur5_error_model"]

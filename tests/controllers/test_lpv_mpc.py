@@ -11,7 +11,8 @@ from scipy.optimize import linprog
 from repro.analysis.lpv import combine, discretize
 from repro.analysis.polya import polya_linear_constraints
 from repro.controllers.aux02 import pose
-from repro.controllers.lpv_mpc import (LPVMPC, PolyaLPVMPC, highs_optimum, predicted_coefficients,
+from repro.analysis.compiled_lp import highs_optimum
+from repro.controllers.lpv_mpc import (LPVMPC, PolyaLPVMPC, predicted_coefficients,
                                       predicted_coefficients_varying, reference_configurations, scheduled_terms,
                                       simplex_coordinates, simplex_edge, ur5_error_model)
 from repro.models.ur5_flexible import UR5Flexible
@@ -66,7 +67,7 @@ def test_dpp_and_highs_gives_the_same_optimum(horizon: int, polya_degree: int) -
     for _ in range(3):
         mpc.set_parameters(*_random_lpv(rng))
         _, stats = mpc.solve()
-        assert_allclose(highs_optimum(mpc.problem), stats["objective"], rtol=1e-6, atol=1e-7)
+        assert_allclose(highs_optimum(mpc.lp_data()), stats["objective"], rtol=1e-6, atol=1e-7)
 
 
 def _full_lp_optimum(data, horizon: int, polya_degree: int, n_z: int = 4, n_v: int = 2) -> float:
@@ -156,7 +157,7 @@ def test_objective_bounds_the_cost_at_every_parameter() -> None:
         mpc.set_parameters(*data)
         _, stats = mpc.solve()
         values.append(stats["objective"])
-        x = mpc.x.value
+        x = mpc.x_value
         q, r, p = np.ones(4), 0.1 * np.ones(n_v), 5 * np.ones(4)
         for _ in range(50):
             theta = rng.dirichlet(np.ones(2))
@@ -189,7 +190,7 @@ def test_ur5_controller_step_matches_highs_and_logs() -> None:
     out = ctrl.evaluate(0.5, q, qd, np.zeros(0))
     assert out.u.shape == (6,) and np.all(np.isfinite(out.u))
     assert ctrl.problem.problem.is_dpp()
-    assert_allclose(highs_optimum(ctrl.problem.problem), ctrl.problem.problem.value, rtol=1e-6)
+    assert_allclose(highs_optimum(ctrl.problem.lp_data()), ctrl.log[0.5]["objective"], rtol=1e-6)
     sig = ctrl.signals(0.5, q, qd, np.zeros(0))
     assert np.isfinite(sig["mpc_solve_time"]) and sig["mpc_v_norm"] <= ctrl.v_max + 1e-6
     assert np.isnan(ctrl.signals(0.7, q, qd, np.zeros(0))["mpc_wall"])
@@ -290,7 +291,7 @@ def test_task_simplex_vertices_and_the_nominal_control() -> None:
         for step in dn["steps"]:
             assert all(np.array_equal(step[0][k], step[1][k]) for k in range(3))
         nominal.evaluate(0.785, q, qd, np.zeros(0))
-        optima.append(nominal.problem.problem.value)
+        optima.append(nominal.log[0.785]["objective"])
     assert_allclose(optima[0], optima[1], rtol=1e-6)
     with pytest.raises(ValueError, match="controller.polytope"):
         LPVMPC(model, LineSE3(), polytope="box64")
