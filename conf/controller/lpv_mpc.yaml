@@ -25,3 +25,5 @@ dcsv_radii: [5.0, 5.0]   # [N m] DCSV polytope Omega: |K delta|/r1 + |C delta'|/
 dcsv_weight: 100.0   # penalty of Omega's slack (chosen)
 rho_margin: 0.25     # widening of the scheduling bounds along the task (chosen)
 cross_check: true   # solve each step's LP also with HiGHS (scipy linprog) and log the difference
+solver: clarabel     # clarabel (Clarabel's own API on the compiled LP data) | highs (dual simplex, warm
+                     # start from the previous basis) | cvxpy (problem.solve with Clarabel, for cross-checking)

@@ -196,17 +196,133 @@ def test_ur5_controller_step_matches_highs_and_logs() -> None:
     assert np.isnan(ctrl.signals(0.7, q, qd, np.zeros(0))["mpc_wall"])
 
 
-def test_every_step_of_a_closed_loop_agrees_with_highs() -> None:
-    """aux16N on CASE 2 for 0.1 s (RK4, 10 ms hold): each step's LP optimum, Clarabel vs HiGHS."""
+@pytest.mark.parametrize("solver,rtol", [("clarabel", 1e-6), ("highs", 1e-9)])
+def test_every_step_of_a_closed_loop_agrees_with_highs(solver: str, rtol: float) -> None:
+    """aux16N on CASE 2 for 0.1 s (RK4, 10 ms hold): each step's LP optimum against HiGHS from scratch
+    (scipy's linprog, the per-step cross-check). Clarabel (interior point, tolerances 1e-8) within 1e-6;
+    the warm-started HiGHS, a simplex vertex of the same LP, within 1e-9."""
     from repro.integrators import RK4
     from repro.simulation import ClosedLoop
 
     model = UR5Flexible()
-    ctrl = LPVMPC(model, LineSE3(), horizon=3, polya_degree=5, cross_check=True)
+    ctrl = LPVMPC(model, LineSE3(), horizon=3, polya_degree=5, cross_check=True, solver=solver)
     loop = ClosedLoop(model, ctrl)
     sol = RK4(dt=0.01).integrate(loop, loop.initial_state(0.0, *ctrl.desired_state(0.0)), 0.0, 0.1)
     assert sol.status == "ok" and len(ctrl.log) == 11
-    assert max(s["highs_rel_diff"] for s in ctrl.log.values()) < 1e-6
+    assert max(s["highs_rel_diff"] for s in ctrl.log.values()) < rtol
+
+
+@pytest.fixture(scope="module")
+def case2_states() -> tuple[np.ndarray, np.ndarray]:
+    """(t, x) of the aux02 CASE 2 run (RK4, 10 ms, 0-2 s): the states of benchmarks/mpc.py."""
+    from repro.controllers.aux02 import Aux02
+    from repro.integrators import RK4
+    from repro.simulation import ClosedLoop
+
+    model = UR5Flexible()
+    ctrl = Aux02(model, LineSE3())
+    loop = ClosedLoop(model, ctrl)
+    sol = RK4(dt=0.01).integrate(loop, loop.initial_state(0.0, *ctrl.desired_state(0.0)), 0.0, 2.0)
+    return sol.t, sol.x
+
+
+# steps along the task; 173-186 near the stop, where the LP's optimal first move is not unique
+_REAL_STEPS = (1, 40, 90, 140, 173, 181, 182, 183, 186, 199)
+
+
+def _load_step(ctrl: LPVMPC, t: float, x: np.ndarray) -> None:
+    n = ctrl.model.n
+    d = ctrl.step_data(t, x[:n], x[n:])
+    A, B, e = ([[v[k] for v in step] for step in d["steps"]] for k in range(3))
+    ctrl.problem.set_step_parameters(A, B, e, *d["current"], d["z0"])
+
+
+def _optimum_with_first_move(mpc: PolyaLPVMPC, v0: np.ndarray) -> float:
+    """HiGHS's optimum of the loaded step's LP with v_0 fixed (linprog, tolerances 1e-10)."""
+    data = mpc.lp_data()
+    A, z = data.A.tocsr(), data.n_eq
+    bounds = [(None, None)] * data.shape[1]
+    offset = mpc.compiled.var_columns[mpc.x.id][0]
+    for i, v in enumerate(v0):
+        bounds[offset + i] = (v, v)
+    res = linprog(data.c, A_ub=A[z:], b_ub=data.b[z:], A_eq=A[:z], b_eq=data.b[:z], bounds=bounds, method="highs",
+                  options={"primal_feasibility_tolerance": 1e-10, "dual_feasibility_tolerance": 1e-10})
+    assert res.status == 0
+    return float(res.fun) + data.d
+
+
+@pytest.mark.parametrize("horizon,polya_degree", [(2, 2), (3, 5)])
+def test_native_clarabel_is_the_cvxpy_path(horizon: int, polya_degree: int, case2_states) -> None:
+    """The compiled map + Clarabel's own API against ``problem.solve`` (the old path, cvxpy updating its
+    Clarabel solver in place) on random LPV data and on real steps: the same data bit for bit (the map is
+    cvxpy's own) and the same solver history, so v_0 and the objective agree to round-off (rtol 1e-12,
+    atol 1e-12 m/s^2; measured: v_0 identical, objective within 5e-16)."""
+    rng = np.random.default_rng(20 + horizon)
+    mpc = _problem(horizon, polya_degree)
+    for _ in range(3):
+        mpc.set_parameters(*_random_lpv(rng))
+        (v_cl, s_cl), (v_cp, s_cp) = mpc.solve("clarabel"), mpc.solve("cvxpy")
+        assert_allclose(v_cl, v_cp, rtol=1e-12, atol=1e-12)
+        assert_allclose(s_cl["objective"], s_cp["objective"], rtol=1e-12)
+    t, x = case2_states
+    ctrl = LPVMPC(UR5Flexible(), LineSE3(), horizon=horizon, polya_degree=polya_degree)
+    for k in _REAL_STEPS:
+        _load_step(ctrl, float(t[k]), x[k])
+        (v_cl, s_cl), (v_cp, s_cp) = ctrl.problem.solve("clarabel"), ctrl.problem.solve("cvxpy")
+        assert_allclose(v_cl, v_cp, rtol=1e-12, atol=1e-12)
+        assert_allclose(s_cl["objective"], s_cp["objective"], rtol=1e-12)
+
+
+@pytest.mark.parametrize("horizon,polya_degree", [(2, 2), (3, 5)])
+def test_highs_and_clarabel_agree_on_real_steps(horizon: int, polya_degree: int, case2_states) -> None:
+    """The two solvers on the same steps: objectives within 1e-6 (relative to max(1, |J|); Clarabel stops
+    at its 1e-8 tolerances, measured <= 3.5e-7). v_0 within 1e-6 m/s^2, or, where the LP's optimal first
+    move is not unique (the interior point returns a point inside the optimal face, the simplex a
+    vertex; measured near the stop: up to 1.3e-3 m/s^2 apart), Clarabel's v_0 is an optimal first move
+    of HiGHS's LP: fixing it costs at most 1e-7 of the optimum (measured <= 1.1e-8)."""
+    t, x = case2_states
+    ctrl = LPVMPC(UR5Flexible(), LineSE3(), horizon=horizon, polya_degree=polya_degree)
+    mpc, unique = ctrl.problem, 0
+    for k in _REAL_STEPS:
+        _load_step(ctrl, float(t[k]), x[k])
+        (v_cl, s_cl), (v_hi, s_hi) = mpc.solve("clarabel"), mpc.solve("highs")
+        scale = max(1.0, abs(s_hi["objective"]))
+        assert abs(s_cl["objective"] - s_hi["objective"]) <= 1e-6 * scale
+        if np.abs(v_cl - v_hi).max() <= 1e-6:
+            unique += 1
+        else:
+            assert _optimum_with_first_move(mpc, v_cl) - s_hi["objective"] <= 1e-7 * scale
+    assert 0 < unique < len(_REAL_STEPS), unique  # both cases occur on these steps
+
+
+def test_highs_warm_start_gives_the_cold_optimum_on_real_steps(case2_states) -> None:
+    """aux16N on 30 consecutive steps: HiGHS from the previous step's basis against HiGHS from scratch
+    (presolve, no basis): the same optimum (rtol 1e-9) and first move (atol 1e-8 m/s^2; measured over
+    the 200 steps: 1e-11, 7e-11), in far fewer simplex iterations."""
+    from repro.analysis.compiled_lp import HighsLP
+
+    t, x = case2_states
+    ctrl = LPVMPC(UR5Flexible(), LineSE3(), horizon=3, polya_degree=5, solver="highs")
+    mpc, cold, iters = ctrl.problem, HighsLP(warm=False), np.zeros(2)
+    offset = mpc.compiled.var_columns[mpc.x.id][0]
+    for k in range(60, 90):
+        _load_step(ctrl, float(t[k]), x[k])
+        v_warm, s_warm = mpc.solve()
+        other = cold.solve(mpc.lp_data())
+        assert_allclose(s_warm["objective"], other.objective, rtol=1e-9)
+        assert_allclose(v_warm, other.y[offset:offset + 3], atol=1e-8)
+        iters += [s_warm["iterations"], other.iterations]
+    assert iters[0] < 0.2 * iters[1]
+
+
+def test_solver_names_are_checked() -> None:
+    with pytest.raises(ValueError, match="controller.solver must be one of clarabel, highs, cvxpy"):
+        LPVMPC(UR5Flexible(), LineSE3(), solver="gurobi")
+    mpc = _problem(2, 1)
+    with pytest.raises(ValueError, match="controller.solver"):
+        mpc.solve("CLARABEL")
+    with pytest.raises(ValueError, match="controller.solver"):
+        PolyaLPVMPC(4, 2, 2, 2, 1, np.ones(4), np.ones(2), np.ones(4), 1.0, (0, 1), (1.0, 1.0), 1.0, solver="scs")
 
 
 def test_predictions_with_vertices_moving_along_the_horizon_match_the_recursion() -> None:
