@@ -7,7 +7,8 @@ Reported, median and max over the steps [ms]:
 
 * ``solve``: :meth:`PolyaLPVMPC.solve` (LP data from the compiled map + the solver call + unpacking;
   for cvxpy: parameter values + ``problem.solve``);
-* ``solver``: the solver's own time (Clarabel's ``solve_time``, HiGHS's ``run``);
+* ``solver``: the solver call alone (Clarabel's ``solve``, HiGHS's ``run``; for the cvxpy path
+  Clarabel's own ``solve_time``, which also counts the one-off setup of its solver object, ~0.4-0.9 ms);
 * ``step``: the whole controller step (:meth:`LPVMPC.evaluate` without the cross-check: model terms,
   vertex discretisation, Polya coefficient maps, solve, law (1));
 * ``clarabel, new solver each step``: the same LP with a new Clarabel solver object per step instead of
@@ -143,7 +144,7 @@ def main() -> None:
              f"{load_end:.2f} at the end ({meta['cpus']} cores, shared with other jobs: maxima are mostly the "
              f"scheduler's). States: the {len(t)} samples of the aux02 CASE 2 run; the three controllers step "
              "in turn on each. Times in ms, median / max. Raw numbers: `mpc.json`.", "",
-             "| setting | LP rows (equalities) x cols, nonzeros | solver | solve | of it the solver's own | "
+             "| setting | LP rows (equalities) x cols, nonzeros | solver | solve | of it the solver call | "
              "iterations | whole step |", "|---|---|---|---|---|---|---|"]
     labels = {"clarabel": "clarabel (default)", "highs": "highs (warm start)", "cvxpy": "cvxpy (old path)",
               "clarabel_rebuild": "clarabel, new solver each step"}

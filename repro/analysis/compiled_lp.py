@@ -66,7 +66,8 @@ class LPData:
 
 @dataclass(frozen=True)
 class LPSolution:
-    """Primal solution ``y``, objective ``c^T y + d``, the solver's own time [s] and iterations; status
+    """Primal solution ``y``, objective ``c^T y + d``, the wall time of the solver call [s] (after the data
+    are passed) and iterations; status
     ``optimal``, ``optimal_inaccurate`` (Clarabel's AlmostSolved, as cvxpy maps it) or the solver's own."""
 
     y: np.ndarray
@@ -101,14 +102,17 @@ class CompiledLP:
     def from_problem(cls, problem: Any) -> "CompiledLP":
         """Compile a DPP cvxpy problem with only zero and non-negative cones (an LP)."""
         import cvxpy as cp
+        from cvxpy.lin_ops.lin_op import CONSTANT_ID
 
-        if not problem.is_dpp():
-            raise ValueError("CompiledLP needs a DPP problem (parameters entering affinely)")
+        if not problem.is_dpp() or not problem.parameters():
+            raise ValueError("CompiledLP needs a DPP problem with Parameters (entering affinely)")
         data = problem.get_problem_data(cp.CLARABEL)[0]
         prog = data[cp.settings.PARAM_PROB]
         dims = data["dims"]
-        if dims.soc or dims.psd or dims.exp or getattr(dims, "p3d", None) or data.get("P") is not None:
-            raise ValueError("CompiledLP handles linear programmes only (zero and non-negative cones)")
+        if (dims.soc or dims.psd or dims.exp or getattr(dims, "p3d", None) or data.get("P") is not None
+                or data.get("lower_bounds") is not None or data.get("upper_bounds") is not None):
+            raise ValueError("CompiledLP handles linear programmes only (zero and non-negative cones, no "
+                             "variable bounds passed apart)")
         prog.reduced_A.cache()
         R = sp.csr_array(prog.reduced_A.reduced_mat)
         indices, indptr, (m, n1) = prog.reduced_A.problem_data_index
@@ -122,12 +126,12 @@ class CompiledLP:
         ids = {par.id for par in problem.parameters()}
         params = {}
         for pid, col in prog.param_id_to_col.items():
-            if pid == -1:  # cvxpy's CONSTANT_ID: the trailing 1 of p
+            if pid == CONSTANT_ID:  # the trailing 1 of p
                 continue
             if pid not in ids:
                 raise ValueError("a compiled parameter is not one of the problem's (reduced by cvxpy)")
             params[int(pid)] = (int(col), int(prog.param_id_to_size[pid]))
-        if prog.param_id_to_col.get(-1) != prog.total_param_size:
+        if prog.param_id_to_col.get(CONSTANT_ID) != prog.total_param_size:
             raise ValueError("unexpected layout of cvxpy's parameter vector (constant not last)")
         sizes = {v.id: v.size for v in prog.variables}
         var_cols = {int(vid): (int(col), int(sizes[vid])) for vid, col in prog.var_id_to_col.items()}
@@ -192,10 +196,12 @@ class ClarabelLP:
             self._solver = clarabel.DefaultSolver(sp.csc_array((n, n)), data.c, data.A, data.b, cones,
                                                   self.settings())
             self.rebuilds += 1
+        start = time.perf_counter()
         sol = self._solver.solve()
+        wall = time.perf_counter() - start  # Clarabel's own solve_time adds its setup timer (construction)
         y = np.array(sol.x)
         status = {"Solved": "optimal", "AlmostSolved": "optimal_inaccurate"}.get(str(sol.status), str(sol.status))
-        return LPSolution(y, float(data.c @ y + data.d), float(sol.solve_time), int(sol.iterations), status)
+        return LPSolution(y, float(data.c @ y + data.d), wall, int(sol.iterations), status)
 
 
 class HighsLP:

@@ -3,8 +3,9 @@ Algorithm 1): the settings "aux16" (N = 2, N_p = 2) and "aux16N" (N = 3, N_p = 5
 
 Two pieces:
 
-* :class:`PolyaLPVMPC` -- a general linear programme, built once with cvxpy Parameters (DPP) and
-  re-solved each step with Clarabel. Prediction model: the discrete LPV system (7)
+* :class:`PolyaLPVMPC` -- a general linear programme, built once with cvxpy Parameters (DPP), compiled
+  once to the affine map from its parameters to the LP data, and re-solved each step (solvers below).
+  Prediction model: the discrete LPV system (7)
   ``z_{j+1} = A(theta) z_j + B(theta) v_j + e(theta)``, affine in barycentric coordinates ``theta`` on
   the simplex of ``n_vertices`` vertices. The first step uses the measured parameter (known model
   ``A_0, B_0, e_0``); from then on ``theta`` is unknown, taken constant over the horizon, and the
@@ -34,8 +35,28 @@ sign constraints of the 1-norm slacks (implied by the two-sided epigraph rows) a
 optimum (tested against the full formulation, solved by HiGHS).
 
 cvxpy's Parameters enter only through ``Parameter @ Variable`` products, so ``problem.is_dpp()`` holds
-and the problem is canonicalised once; cvxpy's default ``warm_start=True`` keeps the Clarabel solver
-and updates its data in place each step.
+and the problem is canonicalised once, at construction: :class:`repro.analysis.compiled_lp.CompiledLP`
+takes from cvxpy's compiled problem the affine map ``[G_j, g_j values; 1] -> [A's nonzeros (fixed CSC
+pattern, structural zeros kept), b, c]`` of Clarabel's standard form ``min c^T y, A y + s = b, s in
+{0}^z x R_+^l``, and the offsets of ``x`` in ``y``. Each step then computes the prediction coefficients
+(:func:`prediction_arrays`, the recursion (7) with law (16) as array operations), mixes them by the
+Polya weights into ``G_j, g_j`` (:meth:`PolyaLPVMPC.set_step_parameters`) and gets the LP data by one
+sparse product (:meth:`PolyaLPVMPC.lp_data`); no cvxpy call per step. ``controller.solver`` (:data:`SOLVERS`):
+
+* ``clarabel`` (default) -- Clarabel's own API, the solver object kept and its data updated in place,
+  settings as cvxpy passes them (the defaults): the very iterates of the cvxpy path, without its
+  ~2-5 ms of per-solve work (tested: v_0 and objective equal to round-off);
+* ``highs`` -- HiGHS's dual simplex restarted from the previous step's optimal basis (a few pivots,
+  mostly none): the same optimum (to Clarabel's tolerance; tested), but where the LP's optimal first
+  move is not unique (near the stop) a vertex of the optimal face instead of Clarabel's interior
+  point, so the closed loop is not the same to the last digit;
+* ``cvxpy`` -- the old path, ``problem.solve(solver="CLARABEL")`` with cvxpy's warm start (its
+  Clarabel solver updated in place), kept for cross-checking.
+
+``eps_j >= 0`` are rows of the LP rather than a ``nonneg`` attribute: cvxpy projects the values it
+returns for sign-constrained variables onto their sign, so its ``problem.value`` would not be ``c^T y``
+at the solver's solution (differences of ~4e-7 relative, from ``eps_j`` slightly below zero within the
+solver's tolerance); as rows, all three paths report the same objective.
 """
 
 from __future__ import annotations
@@ -324,8 +345,9 @@ class PolyaLPVMPC:
         return self._solvers[solver]
 
     def solve(self, solver: str | None = None) -> tuple[np.ndarray, dict[str, float]]:
-        """First move v_0 and statistics: ``wall`` (LP data + solve [s]), ``solve_time`` (the solver's
-        own [s]), ``objective``, ``iterations``. ``solver`` overrides the configured one for this call
+        """First move v_0 and statistics: ``wall`` (LP data + solve [s]), ``solve_time`` (the solver call
+        [s]; for cvxpy Clarabel's own ``solve_time``, which also counts the setup of its solver object),
+        ``objective``, ``iterations``. ``solver`` overrides the configured one for this call
         (each solver keeps its state, e.g. HiGHS's basis, across the calls that use it)."""
         name = self.solver if solver is None else check_solver(solver)
         start = time.perf_counter()

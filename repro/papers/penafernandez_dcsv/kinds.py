@@ -74,7 +74,7 @@ def _dcsv_signals(loop: ClosedLoop, trajectory: LineSE3, sol: Solution) -> tuple
                                "error_end": float(e[-1]), "violation_max": float(columns["violation"].max())}
     if isinstance(controller, LPVMPC) and controller.log:
         stats = list(controller.log.values())
-        scalars["mpc_first_wall"] = float(stats[0]["wall"])  # includes cvxpy's one-off DPP compilation
+        scalars["mpc_first_wall"] = float(stats[0]["wall"])  # includes building the solver object (once)
         stats = stats[1:] or stats
         for key in ("wall", "solve_time", "step_wall"):
             vals = np.array([s[key] for s in stats], dtype=float)
