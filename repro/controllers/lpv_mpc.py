@@ -45,7 +45,7 @@ sparse product (:meth:`PolyaLPVMPC.lp_data`); no cvxpy call per step. ``controll
 
 * ``clarabel`` (default) -- Clarabel's own API, the solver object kept and its data updated in place,
   settings as cvxpy passes them (the defaults): the very iterates of the cvxpy path, without its
-  ~2-5 ms of per-solve work (tested: v_0 and objective equal to round-off);
+  ~1.5-2.5 ms of per-solve work (tested: v_0 and objective equal to round-off);
 * ``highs`` -- HiGHS's dual simplex restarted from the previous step's optimal basis (a few pivots,
   mostly none): the same optimum (to Clarabel's tolerance; tested), but where the LP's optimal first
   move is not unique (near the stop) a vertex of the optimal face instead of Clarabel's interior
@@ -656,7 +656,6 @@ class LPVMPC(ContinuousLaw):
         return {f"mpc_{k}": float(stats.get(k, np.nan)) for k in keys}
 
 
-__all__ = ["LPVMPC", "PolyaLPVMPC", "SOLVERS", "check_solver", "link_inverse_inertia", "predicted_coefficients",
-           "predicted_coefficients_varying", "reference_configurations", "scheduled_terms", "simplex_coordinates",
-           "simplex_edge", "stage_exponents",
-           "ur5_error_model"]
+__all__ = ["LPVMPC", "PolyaLPVMPC", "PredictionIndex", "SOLVERS", "check_solver", "link_inverse_inertia",
+           "predicted_coefficients", "predicted_coefficients_varying", "prediction_arrays", "reference_configurations",
+           "scheduled_terms", "simplex_coordinates", "simplex_edge", "stage_exponents", "ur5_error_model"]
