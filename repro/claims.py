@@ -73,7 +73,9 @@ def _controls(path: Path, cid: str, items: Any) -> tuple[Control, ...]:
 
 def load_claims(path: Path) -> list[Claim]:
     """Read and check claims.yaml."""
-    items = yaml.safe_load(Path(path).read_text()) or []
+    # libyaml's parser where PyYAML has it (10x faster on the ~25 kB claims files; the same constructors)
+    loader = getattr(yaml, "CSafeLoader", yaml.SafeLoader)
+    items = yaml.load(Path(path).read_text(), Loader=loader) or []
     claims = []
     for i, item in enumerate(items):
         missing = [k for k in _REQUIRED if k not in item]

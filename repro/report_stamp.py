@@ -2,11 +2,11 @@
 
 A paper's folder (REPORT.md, metrics.json, figures/, data/, config/, SENSITIVITY.md) is a function of
 its Plan's inputs and its Results. A stamp records, per folder, the digest of those inputs (the files
-under ``conf/``, the paper's claims and notes, the command line, the ``repro`` source, the dependencies'
-versions, and every run's content address, with which alternative readings the cache held) and the
-sha256 of every file the folder held when it was written. When the inputs digest equals the stamp's,
+under ``conf/``, the paper's claims and notes, the command line but ``jobs=``, the ``repro`` source, the
+dependencies' versions, and every run's content address, with which alternative readings the cache held)
+and the sha256 of every file the folder held when it was written. When the inputs digest equals the stamp's,
 every Result the run needs is in the cache, and the folder still holds exactly the stamped files, the
-folder is current: the run reads no Result and writes nothing, and says so (``report unchanged``). A
+folder is current: the run reads no Result and writes nothing, and says so (``<folder>/: unchanged (...)``). A
 changed input (a claim's tolerance, one run's config), a missing Result or an edited, added or removed
 file of the folder is a rewrite. Partial runs (``experiment=``) are always written.
 
@@ -56,6 +56,11 @@ def _mpl_version() -> str:
         return "absent"
 
 
+def _shaping(command: str) -> str:
+    """The command line without ``jobs=``: how many processes ran is not an input of any result."""
+    return " ".join(w for w in command.split(" ") if not w.startswith("jobs="))
+
+
 def inputs_digest(plan: Plan, command: str, present: Mapping[str, bool]) -> str:
     """The digest of everything the paper's folder is written from (module docstring); ``present``:
     per lookup-only run (an alternative reading without ``sensitivity=true``), whether the cache holds
@@ -63,7 +68,7 @@ def inputs_digest(plan: Plan, command: str, present: Mapping[str, bool]) -> str:
     paper_dir = ROOT / "papers" / plan.key
     parts = {"conf": conf_digest(), "code": code_digest(), "dependencies": dependencies_digest(),
              "matplotlib": _mpl_version(), "claims": _bytes_sha(paper_dir / "claims.yaml"),
-             "notes": _bytes_sha(paper_dir / "NOTES.md"), "command": command,
+             "notes": _bytes_sha(paper_dir / "NOTES.md"), "command": _shaping(command),
              "selected": list(plan.selected), "sensitivity": plan.sensitivity,
              "runs": sorted([rid, run.role, run.cache_key().value, present.get(rid, True)]
                             for rid, run in plan.runs.items())}

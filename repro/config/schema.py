@@ -141,7 +141,8 @@ def buildable(conf_dir: Path = CONF_DIR) -> dict[str, dict[str, type]]:
     found: dict[str, dict[str, type]] = {}
     for group in GROUPS:
         for path in sorted((conf_dir / group).glob("*.yaml")):
-            target = (yaml.safe_load(path.read_text()) or {}).get("_target_")
+            target = (yaml.load(path.read_text(), Loader=getattr(yaml, "CSafeLoader", yaml.SafeLoader)) or {}).get(
+                "_target_")
             if not target:
                 continue
             module, _, name = str(target).rpartition(".")
