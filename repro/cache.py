@@ -29,7 +29,7 @@ from typing import Any
 from repro.results import FileLock, Result, load_result, save_result
 
 PACKAGE_DIR = Path(__file__).resolve().parent
-_DEPENDENCIES = ("numpy", "scipy", "pandas", "hydra-core", "omegaconf", "cvxpy", "clarabel")
+_DEPENDENCIES = ("numpy", "scipy", "pandas", "hydra-core", "omegaconf", "cvxpy", "clarabel", "highspy")
 
 
 def _digest(text: str) -> str:
