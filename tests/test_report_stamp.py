@@ -60,7 +60,8 @@ def test_current_only_while_everything_is_as_stamped(tmp_path: Path) -> None:
     stamps.record(plan, command, cache, folder, OUTCOME)
     stamp = stamps.current(plan, command, cache, folder)
     assert stamp is not None and stamp.outcome == OUTCOME
-    assert stamps.current(plan, "repro paper=veldpaus1996 jobs=1", cache, folder) is None  # another command
+    assert stamps.current(plan, "repro paper=veldpaus1996 model.k=460", cache, folder) is None  # another command
+    assert stamps.current(plan, "repro paper=veldpaus1996 jobs=1", cache, folder) is not None  # no input
     (folder / "figures" / "fig3.png").write_bytes(b"edited")
     assert stamps.current(plan, command, cache, folder) is None  # an edited file
     (folder / "figures" / "fig3.png").write_bytes(b"png")
