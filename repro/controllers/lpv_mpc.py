@@ -553,6 +553,12 @@ class LPVMPC(ContinuousLaw):
                                                     np.asarray(self.q_start, float), node_times, self.damping)]
         object.__setattr__(self, "_node_times", node_times)
         object.__setattr__(self, "_nodes", nodes)
+        # the nodes' discrete models at tau_L1 = 1: A and B do not depend on tau_L1 and e is linear in it,
+        # so a step's node model is (A_d, B_d, tau_L1 e_d) -- the same map without an expm per node and step
+        # (equal to the direct discretisation to round-off: expm's scaling follows the whole matrix)
+        object.__setattr__(self, "_node_unit", [
+            discretize(*ur5_error_model(self.model.K, self.model.C, self.model.J_m, self.K_p, self.K_d, *n, 1.0),
+                       self.sample_time, self.discretization) for n in nodes])
         q = np.array([*self.q_xi, *self.q_zeta, *self.q_sigma])
         mpc = PolyaLPVMPC(8, 3, 2, int(self.horizon), int(self.polya_degree), q, [self.r] * 3,
                           self.terminal * q, self.v_max, (6, 7), tuple(self.dcsv_radii), self.dcsv_weight,
@@ -601,13 +607,10 @@ class LPVMPC(ContinuousLaw):
             return discretize(*ur5_error_model(m.K, m.C, m.J_m, self.K_p, self.K_d, r_j, g_j, b_j, tau_link),
                               self.sample_time, self.discretization)
 
-        node_models: dict[int, tuple[np.ndarray, np.ndarray, np.ndarray]] = {}
-
         def node_model(i: int) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-            # node i of the task simplex; steps on the same edge share it (same inputs: computed once)
-            if i not in node_models:
-                node_models[i] = model_at(*self._nodes[i])  # type: ignore[attr-defined]
-            return node_models[i]
+            # node i of the task simplex: its model at tau_L1 = 1 scaled (__post_init__)
+            A_d, B_d, e_d = self._node_unit[i]  # type: ignore[attr-defined]
+            return A_d, B_d, tau_link * e_d
 
         A0, B0, e0 = model_at(rho, g, b)
         if self.polytope == "rho_frozen":
@@ -617,7 +620,7 @@ class LPVMPC(ContinuousLaw):
                      for j in range(1, int(self.horizon))]
         z0 = np.concatenate([s.xi[:3], (s.Ad_u - s.V_b)[:3], [m.K * (q[6] - q[0]), m.C * (qd[6] - qd[0])]])
         return {"tau": tau, "dtau_dv": (M_r @ S_b)[:, :3], "rho": rho, "lambda": lam, "steps": steps,
-                "current": (A0, B0, e0), "z0": z0}
+                "current": (A0, B0, e0), "z0": z0, "tau_link": tau_link}
 
     def _task_vertices(self, t: float, model_at: Any, node_model: Any
                        ) -> list[tuple[np.ndarray, np.ndarray, np.ndarray]]:

@@ -390,15 +390,17 @@ def test_task_simplex_vertices_and_the_nominal_control() -> None:
     nodes_q = reference_configurations(model, LineSE3(), pose(model, np.zeros(6))[0], np.zeros(6),
                                        np.linspace(0.0, 2.0, 6), 0.05)
 
-    def node_model(i: int) -> tuple[np.ndarray, np.ndarray]:  # A, B (tau_L1 enters only e)
-        A, B, _ = discretize(*ur5_error_model(model.K, model.C, model.J_m, 10.0, 18.0,
-                                              *scheduled_terms(model, nodes_q[i], 0.05), 0.0), 0.01)
-        return A, B
+    def node_model(i: int, tau: float = 0.0) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        # discretised directly at the step's tau_L1 (the controller scales its tau_L1 = 1 model)
+        return discretize(*ur5_error_model(model.K, model.C, model.J_m, 10.0, 18.0,
+                                           *scheduled_terms(model, nodes_q[i], 0.05), tau), 0.01)
 
+    assert abs(d["tau_link"]) > 0.1  # [N m]: the e part is not trivially zero
     for (j, vertex), node in {(0, 0): 1, (0, 1): 2, (1, 0): 2, (1, 1): 3}.items():
-        A, B = node_model(node)
+        A, B, e = node_model(node, d["tau_link"])
         assert_allclose(d["steps"][j][vertex][0], A, rtol=1e-12, atol=1e-14)
         assert_allclose(d["steps"][j][vertex][1], B, rtol=1e-12, atol=1e-14)
+        assert_allclose(d["steps"][j][vertex][2], e, rtol=1e-12, atol=1e-14 * np.abs(e).max())
     assert not np.allclose(node_model(1)[1], node_model(2)[1], rtol=1e-3)  # the vertices differ
     optima = []
     for n_p in (0, 3):
