@@ -59,6 +59,8 @@ class XYTable(MechanicalModel):
     com_ratio: float = 1.0  # [-] App. D's lambda: the transverse's centre of mass lambda d/2 from the left end
     n: int = field(default=3, init=False)
     m: int = field(default=2, init=False)
+    # the last q's rigid-transverse parts: M and dM/dq of one evaluation share them (not a parameter)
+    _parts: dict = field(init=False, repr=False, compare=False, default_factory=dict)
 
     def __post_init__(self) -> None:
         for name in ("m_s", "m_t", "m_e", "l", "d", "r", "J1", "J2", "com_ratio"):
@@ -94,7 +96,19 @@ class XYTable(MechanicalModel):
 
         Returns (D, B, N, dB/dtheta, dN/dtheta, dN/ds) (NOTES sec. 1): theta = atan(rho), s = d/2 + r phi2,
         the transverse's centre of mass at a = lambda d/2 from the left pivot, its inertia m_t l^2/12 about it.
+        Kept for the last q (``mass_matrix`` and ``mass_matrix_derivatives`` are asked at the same q).
         """
+        key = (float(q[0]), float(q[1]), float(q[2]))
+        parts = self._parts.get(key)
+        if parts is None:
+            parts = self._rigid_parts_at(q)
+            self._parts.clear()
+            self._parts[key] = parts
+        return parts
+
+    def _rigid_parts_at(self, q: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray,
+                                                       np.ndarray, np.ndarray]:
+        """``_rigid_parts`` computed."""
         r, d = self.r, self.d
         th = np.arctan(self._rho(q))
         c, sn = np.cos(th), np.sin(th)
