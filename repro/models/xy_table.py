@@ -61,6 +61,9 @@ class XYTable(MechanicalModel):
     m: int = field(default=2, init=False)
     # the last q's rigid-transverse parts: M and dM/dq of one evaluation share them (not a parameter)
     _parts: dict = field(init=False, repr=False, compare=False, default_factory=dict)
+    _K: np.ndarray = field(init=False, repr=False, compare=False)  # stiffness_matrix()
+    _rim_w: np.ndarray = field(init=False, repr=False, compare=False)  # r w, friction torque levels
+    _D: np.ndarray = field(init=False, repr=False, compare=False)  # the rigid transverse's D (constant)
 
     def __post_init__(self) -> None:
         for name in ("m_s", "m_t", "m_e", "l", "d", "r", "J1", "J2", "com_ratio"):
@@ -74,6 +77,10 @@ class XYTable(MechanicalModel):
         object.__setattr__(self, "w", tuple(float(wi) for wi in self.w))
         if self.kinematics not in KINEMATICS:
             raise ValueError(f"model.kinematics must be one of {list(KINEMATICS)}, got {self.kinematics!r}")
+        object.__setattr__(self, "_K", self.k * self.r**2 * np.array([[1.0, 0.0, -1.0], [0.0, 0.0, 0.0],
+                                                                      [-1.0, 0.0, 1.0]]))
+        object.__setattr__(self, "_rim_w", self.r * np.asarray(self.w))
+        object.__setattr__(self, "_D", np.diag([self.J1 + self.r**2 * self.m_s, self.J2, self.r**2 * self.m_s]))
 
     @property
     def is_rigid(self) -> bool:
@@ -90,11 +97,10 @@ class XYTable(MechanicalModel):
         sigma = 0.5 + self.r * q[1] / self.d
         return self.r * np.array([sigma, self._rho(q), 1.0 - sigma])
 
-    def _rigid_parts(self, q: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray,
-                                                    np.ndarray, np.ndarray]:
+    def _rigid_parts(self, q: np.ndarray) -> tuple[np.ndarray, ...]:
         """The rigid transverse's kinetic energy T = 1/2 q'^T D q' + 1/2 v^T N v, v = B q' = [x_L', s', theta'].
 
-        Returns (D, B, N, dB/dtheta, dN/dtheta, dN/ds) (NOTES sec. 1): theta = atan(rho), s = d/2 + r phi2,
+        Returns (D, B, N, B^T N, dB/dtheta, dN/dtheta, dN/ds) (NOTES sec. 1): theta = atan(rho), s = d/2 + r phi2,
         the transverse's centre of mass at a = lambda d/2 from the left pivot, its inertia m_t l^2/12 about it.
         Kept for the last q (``mass_matrix`` and ``mass_matrix_derivatives`` are asked at the same q).
         """
@@ -106,15 +112,13 @@ class XYTable(MechanicalModel):
             self._parts[key] = parts
         return parts
 
-    def _rigid_parts_at(self, q: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray,
-                                                       np.ndarray, np.ndarray]:
+    def _rigid_parts_at(self, q: np.ndarray) -> tuple[np.ndarray, ...]:
         """``_rigid_parts`` computed."""
         r, d = self.r, self.d
         th = np.arctan(self._rho(q))
         c, sn = np.cos(th), np.sin(th)
         s = 0.5 * d + r * q[1]
         a = 0.5 * d * self.com_ratio
-        D = np.diag([self.J1 + r**2 * self.m_s, self.J2, r**2 * self.m_s])
         B = np.array([[0.0, 0.0, r], [0.0, r, 0.0], [c**2 * r / d, 0.0, -c**2 * r / d]])
         dB = np.zeros((3, 3))
         dB[2] = [-2.0 * c * sn * r / d, 0.0, 2.0 * c * sn * r / d]
@@ -123,7 +127,7 @@ class XYTable(MechanicalModel):
         dN_th = (self.m_t * np.array([[0.0, 0.0, -a * sn], [0.0, 0.0, 0.0], [-a * sn, 0.0, 0.0]])
                  + self.m_e * np.array([[0.0, c, -s * sn], [c, 0.0, 0.0], [-s * sn, 0.0, 0.0]]))
         dN_s = self.m_e * np.array([[0.0, 0.0, c], [0.0, 0.0, 0.0], [c, 0.0, 2.0 * s]])
-        return D, B, N, dB, dN_th, dN_s
+        return self._D, B, N, B.T @ N, dB, dN_th, dN_s
 
     def _phi2_terms(self, y: float, rho: float) -> tuple[float, float, float]:
         """r phi2 = g(y, rho) and its partials (g_y, g_rho): g = (y + d/2) sqrt(1 + rho^2) - d/2 for the
@@ -156,8 +160,8 @@ class XYTable(MechanicalModel):
         """M(q) (App. A, rebuilt: NOTES sec. 1)."""
         q = np.asarray(q, dtype=float)
         if self.is_rigid:
-            D, B, N, _, _, _ = self._rigid_parts(q)
-            return D + B.T @ N @ B
+            D, B, _, BtN, _, _, _ = self._rigid_parts(q)
+            return D + BtN @ B
         r2 = self.r**2
         beta = self.l**2 / (12.0 * self.d**2)
         right = 0.5 * self.com_ratio  # x_c = x_L + (lambda/2)(x_R - x_L): the right end's share
@@ -172,11 +176,11 @@ class XYTable(MechanicalModel):
         """dM/dq_k, shape (3, 3, 3), in closed form."""
         q = np.asarray(q, dtype=float)
         if self.is_rigid:
-            _, B, N, dB, dN_th, dN_s = self._rigid_parts(q)
-            dM_th = dB.T @ N @ B + B.T @ N @ dB + B.T @ dN_th @ B
+            _, B, N, BtN, dB, dN_th, dN_s = self._rigid_parts(q)
+            dM_th = dB.T @ N @ B + BtN @ dB + B.T @ dN_th @ B
             dM_s = B.T @ dN_s @ B
             dth = self.r / (self.d * (1.0 + self._rho(q) ** 2))  # d theta / d phi1 = -d theta / d phi3
-            return np.stack([dth * dM_th, self.r * dM_s, -dth * dM_th])
+            return np.array([dth * dM_th, self.r * dM_s, -dth * dM_th])
         je = self._sheared_row(q)
         c = self.r**2 / self.d
         dje = np.array([[0.0, c, 0.0], [c, 0.0, -c], [0.0, -c, 0.0]])
@@ -184,17 +188,17 @@ class XYTable(MechanicalModel):
 
     def stiffness_matrix(self) -> np.ndarray:
         """K = k r^2 [[1,0,-1],[0,0,0],[-1,0,1]] [N m/rad] (eq. 27; k in N/m at the rims)."""
-        return self.k * self.r**2 * np.array([[1.0, 0.0, -1.0], [0.0, 0.0, 0.0], [-1.0, 0.0, 1.0]])
+        return self._K.copy()
 
     def friction(self, qd: np.ndarray) -> np.ndarray:
         """Coulomb friction torques r w_i sign(r phi_i') [N m] (Table 1's w1, w2, w3 as rim forces)."""
         v = self.r * np.asarray(qd, dtype=float)
         s = np.tanh(v / self.friction_smoothing) if self.friction_smoothing > 0 else np.sign(v)
-        return self.r * np.asarray(self.w) * s
+        return self._rim_w * s
 
     def forces(self, q: np.ndarray, qd: np.ndarray) -> np.ndarray:
         """Everything but the inputs: K q + w(q') [N m]."""
-        return self.stiffness_matrix() @ np.asarray(q, dtype=float) + self.friction(qd)
+        return self._K @ np.asarray(q, dtype=float) + self.friction(qd)
 
     def input_matrix(self, q: np.ndarray) -> np.ndarray:
         """H (3 x 2): motor 1 on phi1, motor 2 on phi2; phi3 is not actuated."""
