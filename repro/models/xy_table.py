@@ -59,7 +59,7 @@ class XYTable(MechanicalModel):
     com_ratio: float = 1.0  # [-] App. D's lambda: the transverse's centre of mass lambda d/2 from the left end
     n: int = field(default=3, init=False)
     m: int = field(default=2, init=False)
-    # the last q's rigid-transverse parts: M and dM/dq of one evaluation share them (not a parameter)
+    # the terms of the last q (and of the last (q, q') for C), see _memo (not a parameter)
     _parts: dict = field(init=False, repr=False, compare=False, default_factory=dict)
     _K: np.ndarray = field(init=False, repr=False, compare=False)  # stiffness_matrix()
     _rim_w: np.ndarray = field(init=False, repr=False, compare=False)  # r w, friction torque levels
@@ -97,20 +97,27 @@ class XYTable(MechanicalModel):
         sigma = 0.5 + self.r * q[1] / self.d
         return self.r * np.array([sigma, self._rho(q), 1.0 - sigma])
 
+    def _memo(self, q: np.ndarray, qd: np.ndarray | None = None) -> dict:
+        """The terms kept for the last state: the controller and the plant (and M and dM/dq) are asked at the
+        same q within one evaluation. Keyed on the bytes of q (and of q' for C), float arrays."""
+        key = q.tobytes() if qd is None else q.tobytes() + qd.tobytes()
+        memo = self._parts.get(qd is None)
+        if memo is None or memo["key"] != key:
+            memo = {"key": key}
+            self._parts[qd is None] = memo
+        return memo
+
     def _rigid_parts(self, q: np.ndarray) -> tuple[np.ndarray, ...]:
         """The rigid transverse's kinetic energy T = 1/2 q'^T D q' + 1/2 v^T N v, v = B q' = [x_L', s', theta'].
 
         Returns (D, B, N, B^T N, dB/dtheta, dN/dtheta, dN/ds) (NOTES sec. 1): theta = atan(rho), s = d/2 + r phi2,
         the transverse's centre of mass at a = lambda d/2 from the left pivot, its inertia m_t l^2/12 about it.
-        Kept for the last q (``mass_matrix`` and ``mass_matrix_derivatives`` are asked at the same q).
+        Kept for the last q.
         """
-        key = (float(q[0]), float(q[1]), float(q[2]))
-        parts = self._parts.get(key)
-        if parts is None:
-            parts = self._rigid_parts_at(q)
-            self._parts.clear()
-            self._parts[key] = parts
-        return parts
+        memo = self._memo(q)
+        if "parts" not in memo:
+            memo["parts"] = self._rigid_parts_at(q)
+        return memo["parts"]
 
     def _rigid_parts_at(self, q: np.ndarray) -> tuple[np.ndarray, ...]:
         """``_rigid_parts`` computed."""
@@ -159,6 +166,12 @@ class XYTable(MechanicalModel):
     def mass_matrix(self, q: np.ndarray) -> np.ndarray:
         """M(q) (App. A, rebuilt: NOTES sec. 1)."""
         q = np.asarray(q, dtype=float)
+        memo = self._memo(q)
+        if "M" not in memo:
+            memo["M"] = self._mass_matrix_at(q)
+        return memo["M"].copy()
+
+    def _mass_matrix_at(self, q: np.ndarray) -> np.ndarray:
         if self.is_rigid:
             D, B, _, BtN, _, _, _ = self._rigid_parts(q)
             return D + BtN @ B
@@ -175,6 +188,21 @@ class XYTable(MechanicalModel):
     def mass_matrix_derivatives(self, q: np.ndarray) -> np.ndarray:
         """dM/dq_k, shape (3, 3, 3), in closed form."""
         q = np.asarray(q, dtype=float)
+        memo = self._memo(q)
+        if "dM" not in memo:
+            memo["dM"] = self._mass_matrix_derivatives_at(q)
+        return memo["dM"].copy()
+
+    def coriolis_matrix(self, q: np.ndarray, qd: np.ndarray) -> np.ndarray:
+        """C(q, q') from the Christoffel symbols of M (``MechanicalModel``), kept for the last (q, q')."""
+        q = np.asarray(q, dtype=float)
+        qd = np.asarray(qd, dtype=float)
+        memo = self._memo(q, qd)
+        if "C" not in memo:
+            memo["C"] = super().coriolis_matrix(q, qd)
+        return memo["C"].copy()
+
+    def _mass_matrix_derivatives_at(self, q: np.ndarray) -> np.ndarray:
         if self.is_rigid:
             _, B, N, BtN, dB, dN_th, dN_s = self._rigid_parts(q)
             dM_th = dB.T @ N @ B + BtN @ dB + B.T @ dN_th @ B
