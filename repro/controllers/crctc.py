@@ -124,6 +124,8 @@ class DirectCRCTC(ContinuousLaw):
     _lam: np.ndarray = field(init=False, repr=False)
     _kd: np.ndarray = field(init=False, repr=False)
     _kp: np.ndarray = field(init=False, repr=False)
+    # H^+ of the last input matrix H (by its bytes): u = H^+ tau is eq. (10)'s least-squares solution
+    _pinv: dict = field(init=False, repr=False, compare=False, default_factory=dict)
 
     def __post_init__(self) -> None:
         n_rigid = len(self.model.rigid)
@@ -179,6 +181,15 @@ class DirectCRCTC(ContinuousLaw):
             pd[self.model.flexible[0]] = rho_d
         return self.model.from_end_effector(p), self.model.psi_jacobian(p) @ pd
 
+    def _input_pinv(self, H: np.ndarray) -> np.ndarray:
+        """The pseudo-inverse H^+ (the least-squares solution u = H^+ tau of H u = tau), kept for the last
+        H: the input matrix is constant for the XY-table, and its SVD is then taken once."""
+        key = H.tobytes() + str(H.shape).encode()
+        if self._pinv.get("key") != key:
+            self._pinv.clear()
+            self._pinv.update(key=key, pinv=np.linalg.pinv(H))
+        return self._pinv["pinv"]
+
     def _solve(self, t: float, q: np.ndarray, qd: np.ndarray, z: np.ndarray) -> dict[str, Any]:
         mdl = self.model
         rig, fl, row = list(mdl.rigid), mdl.flexible[0], mdl.unactuated[0]
@@ -209,8 +220,7 @@ class DirectCRCTC(ContinuousLaw):
             rho_rdd = row_rdd
         pr_dd[fl] = rho_rdd
         tau = A @ pr_dd + h
-        H = mdl.input_matrix(q)
-        u = np.linalg.lstsq(H, tau, rcond=None)[0]  # eq. (10); eq. (23) when tau[row] != 0
+        u = self._input_pinv(mdl.input_matrix(q)) @ tau  # eq. (10); eq. (23) when tau[row] != 0
         # eq. (24)'s right-hand side tau[row] = A[row, fl] (rho_d'' - row_rdd); for eq. (25) tau[row] = 0 and
         # the same value is the size of (26)'s right-hand side, M* N (row_rdd - rho_d'') up to its factor
         residual = float(A[row, fl] * (table_rdd - row_rdd)) if projected else float(tau[row])
