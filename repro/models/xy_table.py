@@ -127,13 +127,16 @@ class XYTable(MechanicalModel):
         s = 0.5 * d + r * q[1]
         a = 0.5 * d * self.com_ratio
         B = np.array([[0.0, 0.0, r], [0.0, r, 0.0], [c**2 * r / d, 0.0, -c**2 * r / d]])
-        dB = np.zeros((3, 3))
-        dB[2] = [-2.0 * c * sn * r / d, 0.0, 2.0 * c * sn * r / d]
-        N = (self.m_t * np.array([[1.0, 0.0, a * c], [0.0, 0.0, 0.0], [a * c, 0.0, a**2 + self.l**2 / 12.0]])
-             + self.m_e * np.array([[1.0, sn, s * c], [sn, 1.0, 0.0], [s * c, 0.0, s**2]]))
-        dN_th = (self.m_t * np.array([[0.0, 0.0, -a * sn], [0.0, 0.0, 0.0], [-a * sn, 0.0, 0.0]])
-                 + self.m_e * np.array([[0.0, c, -s * sn], [c, 0.0, 0.0], [-s * sn, 0.0, 0.0]]))
-        dN_s = self.m_e * np.array([[0.0, 0.0, c], [0.0, 0.0, 0.0], [c, 0.0, 2.0 * s]])
+        dB = np.array([[0.0, 0.0, 0.0], [0.0, 0.0, 0.0], [-2.0 * c * sn * r / d, 0.0, 2.0 * c * sn * r / d]])
+        # N = m_t [[1, 0, a c], [0, 0, 0], [a c, 0, a^2 + l^2/12]] + m_e [[1, sn, s c], [sn, 1, 0], [s c, 0, s^2]]
+        # and its derivatives, entry by entry (the same products and sums as the matrix expressions)
+        mt, me = self.m_t, self.m_e
+        n02 = mt * (a * c) + me * (s * c)
+        n12 = me * sn
+        N = np.array([[mt + me, n12, n02], [n12, me, 0.0], [n02, 0.0, mt * (a**2 + self.l**2 / 12.0) + me * s**2]])
+        t02 = mt * (-a * sn) + me * (-s * sn)
+        dN_th = np.array([[0.0, me * c, t02], [me * c, 0.0, 0.0], [t02, 0.0, 0.0]])
+        dN_s = np.array([[0.0, 0.0, me * c], [0.0, 0.0, 0.0], [me * c, 0.0, me * (2.0 * s)]])
         return self._D, B, N, B.T @ N, dB, dN_th, dN_s
 
     def _phi2_terms(self, y: float, rho: float) -> tuple[float, float, float]:
