@@ -31,6 +31,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from repro.models.base import MechanicalModel, require_positive
+from repro.models.last_call import last_call
 
 _H = np.array([[1.0, 0.0], [0.0, 1.0], [0.0, 0.0]])
 KINEMATICS = ("rigid", "sheared")
@@ -59,8 +60,6 @@ class XYTable(MechanicalModel):
     com_ratio: float = 1.0  # [-] App. D's lambda: the transverse's centre of mass lambda d/2 from the left end
     n: int = field(default=3, init=False)
     m: int = field(default=2, init=False)
-    # the terms of the last q (and of the last (q, q') for C), see _memo (not a parameter)
-    _parts: dict = field(init=False, repr=False, compare=False, default_factory=dict)
     _K: np.ndarray = field(init=False, repr=False, compare=False)  # stiffness_matrix()
     _rim_w: np.ndarray = field(init=False, repr=False, compare=False)  # r w, friction torque levels
     _D: np.ndarray = field(init=False, repr=False, compare=False)  # the rigid transverse's D (constant)
@@ -97,30 +96,14 @@ class XYTable(MechanicalModel):
         sigma = 0.5 + self.r * q[1] / self.d
         return self.r * np.array([sigma, self._rho(q), 1.0 - sigma])
 
-    def _memo(self, q: np.ndarray, qd: np.ndarray | None = None) -> dict:
-        """The terms kept for the last state: the controller and the plant (and M and dM/dq) are asked at the
-        same q within one evaluation. Keyed on the bytes of q (and of q' for C), float arrays."""
-        key = q.tobytes() if qd is None else q.tobytes() + qd.tobytes()
-        memo = self._parts.get(qd is None)
-        if memo is None or memo["key"] != key:
-            memo = {"key": key}
-            self._parts[qd is None] = memo
-        return memo
-
+    @last_call
     def _rigid_parts(self, q: np.ndarray) -> tuple[np.ndarray, ...]:
         """The rigid transverse's kinetic energy T = 1/2 q'^T D q' + 1/2 v^T N v, v = B q' = [x_L', s', theta'].
 
         Returns (D, B, N, B^T N, dB/dtheta, dN/dtheta, dN/ds) (NOTES sec. 1): theta = atan(rho), s = d/2 + r phi2,
         the transverse's centre of mass at a = lambda d/2 from the left pivot, its inertia m_t l^2/12 about it.
-        Kept for the last q.
+        Kept for the last q (M and dM/dq share them).
         """
-        memo = self._memo(q)
-        if "parts" not in memo:
-            memo["parts"] = self._rigid_parts_at(q)
-        return memo["parts"]
-
-    def _rigid_parts_at(self, q: np.ndarray) -> tuple[np.ndarray, ...]:
-        """``_rigid_parts`` computed."""
         r, d = self.r, self.d
         th = np.arctan(self._rho(q))
         c, sn = np.cos(th), np.sin(th)
@@ -166,15 +149,14 @@ class XYTable(MechanicalModel):
         return self.to_end_effector(q)[:2]
 
     # --- the model contract ---------------------------------------------------------------------
-    def mass_matrix(self, q: np.ndarray) -> np.ndarray:
-        """M(q) (App. A, rebuilt: NOTES sec. 1)."""
-        q = np.asarray(q, dtype=float)
-        memo = self._memo(q)
-        if "M" not in memo:
-            memo["M"] = self._mass_matrix_at(q)
-        return memo["M"].copy()
+    @last_call
+    def coriolis_matrix(self, q: np.ndarray, qd: np.ndarray) -> np.ndarray:
+        """C(q, q') from the Christoffel symbols of M (``MechanicalModel``), kept for the last (q, q')."""
+        return super().coriolis_matrix(q, qd)
 
-    def _mass_matrix_at(self, q: np.ndarray) -> np.ndarray:
+    @last_call
+    def mass_matrix(self, q: np.ndarray) -> np.ndarray:
+        """M(q) (App. A, rebuilt: NOTES sec. 1), kept for the last q."""
         if self.is_rigid:
             D, B, _, BtN, _, _, _ = self._rigid_parts(q)
             return D + BtN @ B
@@ -188,24 +170,9 @@ class XYTable(MechanicalModel):
         M = np.diag([self.J1 + r2 * self.m_s, self.J2 + r2 * self.m_e, r2 * self.m_s]) + mt
         return M + self.m_e * np.outer(je, je)
 
+    @last_call
     def mass_matrix_derivatives(self, q: np.ndarray) -> np.ndarray:
-        """dM/dq_k, shape (3, 3, 3), in closed form."""
-        q = np.asarray(q, dtype=float)
-        memo = self._memo(q)
-        if "dM" not in memo:
-            memo["dM"] = self._mass_matrix_derivatives_at(q)
-        return memo["dM"].copy()
-
-    def coriolis_matrix(self, q: np.ndarray, qd: np.ndarray) -> np.ndarray:
-        """C(q, q') from the Christoffel symbols of M (``MechanicalModel``), kept for the last (q, q')."""
-        q = np.asarray(q, dtype=float)
-        qd = np.asarray(qd, dtype=float)
-        memo = self._memo(q, qd)
-        if "C" not in memo:
-            memo["C"] = super().coriolis_matrix(q, qd)
-        return memo["C"].copy()
-
-    def _mass_matrix_derivatives_at(self, q: np.ndarray) -> np.ndarray:
+        """dM/dq_k, shape (3, 3, 3), in closed form, kept for the last q."""
         if self.is_rigid:
             _, B, N, BtN, dB, dN_th, dN_s = self._rigid_parts(q)
             dM_th = dB.T @ N @ B + BtN @ dB + B.T @ dN_th @ B
