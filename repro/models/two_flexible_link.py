@@ -43,6 +43,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from repro.models.base import MechanicalModel, as_number, require_positive
+from repro.models.last_call import last_call
 from repro.models.beam_modes import BeamMode, first_clamped_mass_mode
 
 _H = np.array([[1.0, 0.0], [0.0, 1.0], [0.0, 0.0], [0.0, 0.0]])
@@ -150,8 +151,10 @@ class TwoFlexibleLink(MechanicalModel):
         Mrot = self.J_h[0] * np.outer(g1, g1) + self.J_h[1] * np.outer(g2, g2) + self.J_p * np.outer(gp, gp)
         return W1, W2, Mrot
 
+    @last_call
     def _frames(self, q: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
-        """Z1, Z2 (6 x 4 each, rows [A; B; C] in the link frames) and dZ1, dZ2 (4 x 6 x 4, d/dq_k)."""
+        """Z1, Z2 (6 x 4 each, rows [A; B; C] in the link frames) and dZ1, dZ2 (4 x 6 x 4, d/dq_k), kept for
+        the last q (M and dM/dq share them)."""
         md1 = self.modes[0]
         L1, phi1, dphi1 = self.L[0], md1.phi_L, md1.dphi_L
         qf1, qf2 = q[2], q[3]
@@ -181,21 +184,27 @@ class TwoFlexibleLink(MechanicalModel):
         dZ2[3, 4, :] = -g
         return Z1, Z2, dZ1, dZ2
 
+    @last_call
     def mass_matrix(self, q: np.ndarray) -> np.ndarray:
-        """M(q) (4 x 4), symmetric positive definite; depends on q_r2, q_f1, q_f2."""
-        q = np.asarray(q, dtype=float)
+        """M(q) (4 x 4), symmetric positive definite; depends on q_r2, q_f1, q_f2. Kept for the last q (the
+        controller and the plant ask for it at the same state)."""
         G1, G2, Mrot = self._inertia
         Z1, Z2, _, _ = self._frames(q)
         M = Z1.T @ G1 @ Z1 + Z2.T @ G2 @ Z2 + Mrot
         return 0.5 * (M + M.T)
 
+    @last_call
     def mass_matrix_derivatives(self, q: np.ndarray) -> np.ndarray:
-        """dM/dq_k (4, 4, 4), analytic (product rule on Z^T G Z)."""
-        q = np.asarray(q, dtype=float)
+        """dM/dq_k (4, 4, 4), analytic (product rule on Z^T G Z), kept for the last q."""
         G1, G2, _ = self._inertia
         Z1, Z2, dZ1, dZ2 = self._frames(q)
         T = np.transpose(dZ1, (0, 2, 1)) @ (G1 @ Z1) + np.transpose(dZ2, (0, 2, 1)) @ (G2 @ Z2)
         return T + np.transpose(T, (0, 2, 1))
+
+    @last_call
+    def coriolis_matrix(self, q: np.ndarray, qd: np.ndarray) -> np.ndarray:
+        """C(q, q') from the Christoffel symbols of M (``MechanicalModel``), kept for the last (q, q')."""
+        return super().coriolis_matrix(q, qd)
 
     def stiffness_matrix(self) -> np.ndarray:
         """K = diag(0, 0, k_1, k_2) [N m / unit q_f^2]."""
