@@ -13,7 +13,7 @@ rho = 0 it is g' ~ R(t) g + s(t) (eq. 14), with R and s of the period T of the d
 from __future__ import annotations
 
 import dataclasses
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from typing import Any, Callable
 
 import numpy as np
@@ -42,11 +42,14 @@ class PerfectTrackingReference:
     trajectory: Callable[[float], tuple[np.ndarray, np.ndarray, np.ndarray]]
     fd_step: float = 1e-7
     friction: bool = False
+    _linearised: Any = field(init=False, repr=False, compare=False)  # the model R(t) is taken on
 
     def __post_init__(self) -> None:
         if self.friction and not float(self.model.friction_smoothing) > 0.0:
             raise ValueError("the reference equation with friction is linearised only for a smoothed "
                              "friction (model.friction_smoothing > 0): sign() has no derivative at 0")
+        object.__setattr__(self, "_linearised", self.model if self.friction
+                           else dataclasses.replace(self.model, w=(0.0, 0.0, 0.0)))
 
     def _p(self, t: float, g: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
         pos, vel, acc = self.trajectory(t)
@@ -87,7 +90,7 @@ class PerfectTrackingReference:
         ``friction=True``: on the model itself; its tanh-smoothed friction has the derivative
         w3 / v_s sech^2(x_L'/v_s) in the left slide's velocity, a damping of the flexible coordinate.
         """
-        smooth = self.model if self.friction else dataclasses.replace(self.model, w=(0.0, 0.0, 0.0))
+        smooth = self._linearised
         h = self.fd_step
         R = np.empty((2, 2))
         for j in range(2):
