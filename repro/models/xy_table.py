@@ -79,7 +79,8 @@ class XYTable(MechanicalModel):
         object.__setattr__(self, "_K", self.k * self.r**2 * np.array([[1.0, 0.0, -1.0], [0.0, 0.0, 0.0],
                                                                       [-1.0, 0.0, 1.0]]))
         object.__setattr__(self, "_rim_w", self.r * np.asarray(self.w))
-        object.__setattr__(self, "_D", np.diag([self.J1 + self.r**2 * self.m_s, self.J2, self.r**2 * self.m_s]))
+        r2 = self.r**2
+        object.__setattr__(self, "_D", np.diag([self.J1 + r2 * self.m_s, self.J2, r2 * self.m_s]))
 
     @property
     def is_rigid(self) -> bool:
@@ -100,8 +101,8 @@ class XYTable(MechanicalModel):
     def _rigid_parts(self, q: np.ndarray) -> tuple[np.ndarray, ...]:
         """The rigid transverse's kinetic energy T = 1/2 q'^T D q' + 1/2 v^T N v, v = B q' = [x_L', s', theta'].
 
-        Returns (D, B, N, B^T N, dB/dtheta, dN/dtheta, dN/ds) (NOTES sec. 1): theta = atan(rho), s = d/2 + r phi2,
-        the transverse's centre of mass at a = lambda d/2 from the left pivot, its inertia m_t l^2/12 about it.
+        Returns (D, B, N, B^T N, dB/dtheta, dN/dtheta, dN/ds) (NOTES sec. 1): theta = atan(rho),
+        s = d/2 + r phi2, the transverse's centre of mass at a = lambda d/2 from the left pivot, its inertia m_t l^2/12 about it.
         Kept for the last q (M and dM/dq share them).
         """
         r, d = self.r, self.d
@@ -111,12 +112,14 @@ class XYTable(MechanicalModel):
         a = 0.5 * d * self.com_ratio
         B = np.array([[0.0, 0.0, r], [0.0, r, 0.0], [c**2 * r / d, 0.0, -c**2 * r / d]])
         dB = np.array([[0.0, 0.0, 0.0], [0.0, 0.0, 0.0], [-2.0 * c * sn * r / d, 0.0, 2.0 * c * sn * r / d]])
-        # N = m_t [[1, 0, a c], [0, 0, 0], [a c, 0, a^2 + l^2/12]] + m_e [[1, sn, s c], [sn, 1, 0], [s c, 0, s^2]]
+        # N = m_t [[1, 0, a c], [0, 0, 0], [a c, 0, a^2 + l^2/12]]
+        #     + m_e [[1, sn, s c], [sn, 1, 0], [s c, 0, s^2]]
         # and its derivatives, entry by entry (the same products and sums as the matrix expressions)
         mt, me = self.m_t, self.m_e
         n02 = mt * (a * c) + me * (s * c)
         n12 = me * sn
-        N = np.array([[mt + me, n12, n02], [n12, me, 0.0], [n02, 0.0, mt * (a**2 + self.l**2 / 12.0) + me * s**2]])
+        n22 = mt * (a**2 + self.l**2 / 12.0) + me * s**2
+        N = np.array([[mt + me, n12, n02], [n12, me, 0.0], [n02, 0.0, n22]])
         t02 = mt * (-a * sn) + me * (-s * sn)
         dN_th = np.array([[0.0, me * c, t02], [me * c, 0.0, 0.0], [t02, 0.0, 0.0]])
         dN_s = np.array([[0.0, 0.0, me * c], [0.0, 0.0, 0.0], [me * c, 0.0, me * (2.0 * s)]])
