@@ -32,6 +32,7 @@ from scipy.interpolate import CubicSpline
 from repro.analysis.periodic import periodic_linear, periodic_shooting
 from repro.analysis.reference_equation import PerfectTrackingReference
 from repro.controllers.base import ContinuousLaw, ControlOutput
+from repro.models.last_call import last_call
 
 _REFERENCES = ("online", "periodic")
 
@@ -124,8 +125,6 @@ class DirectCRCTC(ContinuousLaw):
     _lam: np.ndarray = field(init=False, repr=False)
     _kd: np.ndarray = field(init=False, repr=False)
     _kp: np.ndarray = field(init=False, repr=False)
-    # H^+ of the last input matrix H (by its bytes): u = H^+ tau is eq. (10)'s least-squares solution
-    _pinv: dict = field(init=False, repr=False, compare=False, default_factory=dict)
 
     def __post_init__(self) -> None:
         n_rigid = len(self.model.rigid)
@@ -181,14 +180,11 @@ class DirectCRCTC(ContinuousLaw):
             pd[self.model.flexible[0]] = rho_d
         return self.model.from_end_effector(p), self.model.psi_jacobian(p) @ pd
 
+    @last_call
     def _input_pinv(self, H: np.ndarray) -> np.ndarray:
         """The pseudo-inverse H^+ (the least-squares solution u = H^+ tau of H u = tau), kept for the last
         H: the input matrix is constant for the XY-table, and its SVD is then taken once."""
-        key = H.tobytes() + str(H.shape).encode()
-        if self._pinv.get("key") != key:
-            self._pinv.clear()
-            self._pinv.update(key=key, pinv=np.linalg.pinv(H))
-        return self._pinv["pinv"]
+        return np.linalg.pinv(H)
 
     def _solve(self, t: float, q: np.ndarray, qd: np.ndarray, z: np.ndarray) -> dict[str, Any]:
         mdl = self.model

@@ -1,4 +1,4 @@
-"""A model term kept for the arguments of its last call.
+"""A model or controller term kept for the arguments of its last call.
 
 Within one evaluation of a closed loop the controller and the plant ask for the same terms at the same
 state (M(q), dM/dq, C(q, q') of a continuous law and of the forward dynamics; a model's M and dM/dq built
