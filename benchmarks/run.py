@@ -22,6 +22,7 @@ from __future__ import annotations
 import json
 import os
 import platform
+import re
 import shutil
 import subprocess
 import sys
@@ -59,13 +60,14 @@ def tree_copy() -> Path:
 
 
 def change_a_tolerance(tree: Path, key: str) -> str:
-    """Widen the first relative tolerance of ``key``'s claims in ``tree``; the line changed."""
+    """Widen the first relative tolerance of ``key``'s claims in ``tree`` by 20 %; the line changed."""
     path = tree / "papers" / key / "claims.yaml"
     lines = path.read_text().splitlines(keepends=True)
     for i, line in enumerate(lines):
-        if line.strip().startswith("rel:"):
-            value = float(line.split(":", 1)[1].split("#")[0])
-            lines[i] = line.replace(line.split(":", 1)[1].split("#")[0].strip(), repr(value * 1.2), 1)
+        found = re.search(r"\brel: *([0-9.eE+-]+)", line)
+        if found:
+            value = float(found.group(1))
+            lines[i] = line[:found.start(1)] + repr(round(value * 1.2, 12)) + line[found.end(1):]
             path.write_text("".join(lines))
             return lines[i].strip()
     raise SystemExit(f"{key}: no relative tolerance to change")
@@ -81,7 +83,7 @@ def run_sweep(launcher: list[str]) -> float:
     proc = subprocess.run([sys.executable, "-m", "repro.cli", "-m", *launcher, *SWEEP,
                            f"hydra.sweep.dir={out}", "cache=false"], cwd=ROOT, capture_output=True,
                           text=True)
-    if proc.returncode != 0:
+    if proc.returncode not in (0, 1, 3):  # a sweep exits with its worst job's status (1: a claim failed)
         raise SystemExit(f"sweep failed ({proc.returncode}):\n{proc.stderr[-2000:]}")
     return time.perf_counter() - start
 
@@ -109,6 +111,7 @@ def main() -> None:
     cache_dir = Path(tempfile.mkdtemp(prefix="repro-bench-cache-"))
     out = Path(tempfile.mkdtemp(prefix="repro-bench-out-"))
     cold_all, _ = run_paper("all", cache_dir, out)
+    print(f"paper=all cold: {cold_all:.1f} s", flush=True)
     for key in keys:
         metrics = json.loads((out / key / "metrics.json").read_text())
         for name, e in metrics["experiments"].items():
@@ -122,12 +125,14 @@ def main() -> None:
                          f"{evals} | {rate:.3f} |")
     warm_all, err = run_paper("all", cache_dir, out)
     warm_current = unchanged(err)
+    print(f"paper=all warm: {warm_all:.2f} s, {warm_current} folders left alone", flush=True)
     for key in keys:
         warm, err = run_paper(key, cache_dir, out)
         record["papers"][key] = {"warm_s": round(warm, 2), "left_alone": unchanged(err) == 1}
     tree = tree_copy()
     changed_line = change_a_tolerance(tree, keys[-1])
     tol_all, err = run_paper("all", cache_dir, out, cwd=tree)
+    print(f"paper=all after a tolerance change: {tol_all:.2f} s, {unchanged(err)} left alone", flush=True)
     shutil.rmtree(tree.parent, ignore_errors=True)
     record["all"] = {"cold_s": round(cold_all, 2), "warm_s": round(warm_all, 2), "warm_left_alone": warm_current,
                      "tolerance_changed_s": round(tol_all, 2), "tolerance_changed_left_alone": unchanged(err),
