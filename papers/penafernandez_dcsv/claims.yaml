@@ -205,7 +205,9 @@
     precision (S_b = J_b^-1; the exactly singular start left out): max of aux16 over that of aux16N,
     CASE 1. The formula is zero by construction, so its values are rounding that grows with cond(J_b)
     (1e10-1e12 in the first samples, 1e3-1e4 later: the wrist stays near its singularity); fails (0.31; rho_frozen 0.24)
-    under every declared alternative: rounding does not follow the controller
+    under every declared alternative: rounding does not follow the controller. Under the control the ratio is
+    one rounding over another and its verdict follows the floating-point order: it was 5.1e16 (pass) and became
+    0.20 (fail) when issue 20 changed the LP data's and the model terms' order of operations at the 1e-15 level
   controls:
     - id: case2_spring
       overrides: [model.K=9.025, model.C=6.650, integrator=rk4]
@@ -225,7 +227,9 @@
     start (t = 0.02 s, cond(J_b) ~ 1e12; 1e-13 to 1e-11 once the arm has left it); the CASE 2 run gives
     1.9e-5 (control case2_spring), and it flips with inputs that do not touch the kinematics (T_s = 20 ms:
     8.7e-8; R = 1: 1.8e-5). The paper's order 1e-6 is consistent with rounding of this kind; it says
-    nothing about the flexibility
+    nothing about the flexibility. The control's value is itself rounding: 1.2e12 (fail) before issue 20's
+    faster model terms and LP map, 4.9e-6 (pass, so the claim is now weak) after, with every physical
+    signal equal to 1e-9
   controls:
     - id: case2_spring
       overrides: [model.K=9.025, model.C=6.650, integrator=rk4]

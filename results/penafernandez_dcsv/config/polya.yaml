@@ -111,6 +111,7 @@ controller:
   polytope: task_simplex
   n_nodes: 6
   cross_check: true
+  solver: clarabel
 integrator:
   _target_: repro.integrators.RK4
   dt: 0.01
