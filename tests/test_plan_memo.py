@@ -4,26 +4,18 @@ does not match its checksum is ignored; a changed conf file is a different recor
 from __future__ import annotations
 
 import json
-from collections.abc import Iterator
 from pathlib import Path
 
 import pytest
-from hydra import compose, initialize_config_dir
+from hydra import compose
 
 import repro.plan as plan_mod
 import repro.plan_memo as memo_mod
-from repro.cli import CONF_DIR
-from repro.config.schema import register
 from repro.errors import UserError
 from repro.plan import Plan, _Composer, make_plan
 from repro.plan_memo import PlanMemo, memo_name
 
-
-@pytest.fixture(autouse=True)
-def hydra_context() -> Iterator[None]:
-    register()
-    with initialize_config_dir(config_dir=str(CONF_DIR), version_base=None):
-        yield
+pytestmark = pytest.mark.usefixtures("hydra_context")
 
 
 def _plan(tmp_path: Path, *overrides: str) -> Plan:

@@ -5,27 +5,19 @@ a rewrite."""
 from __future__ import annotations
 
 import shutil
-from collections.abc import Iterator
 from pathlib import Path
 
 import pandas as pd
 import pytest
-from hydra import compose, initialize_config_dir
+from hydra import compose
 
 import repro.report_stamp as stamp_mod
 from repro.cache import ResultCache
-from repro.cli import CONF_DIR
-from repro.config.schema import register
 from repro.plan import ROOT, Plan, make_plan
 from repro.report_stamp import ReportStamps
 from repro.results import Result
 
-
-@pytest.fixture(autouse=True)
-def hydra_context() -> Iterator[None]:
-    register()
-    with initialize_config_dir(config_dir=str(CONF_DIR), version_base=None):
-        yield
+pytestmark = pytest.mark.usefixtures("hydra_context")
 
 
 def _plan(tmp_path: Path, *overrides: str) -> Plan:
