@@ -95,7 +95,8 @@ def _report(cfg: DictConfig, task: list[str], planned: Plan, ran: Mapping[str, R
     """Write one paper's results folder and say what it holds."""
     outcome = report.write(planned, {k: v.result for k, v in ran.items()},
                            {k: v.source for k, v in ran.items()}, Path(str(cfg.results_dir)), _command(task),
-                           FigureStore.beside(Path(str(cfg.cache_dir))) if cfg.cache else None)
+                           FigureStore.beside(Path(str(cfg.cache_dir))) if cfg.cache else None,
+                           int(cfg.jobs))
     drawn = len(planned.figures) - len(outcome.figures_reused) - len(outcome.figures_failed)
     _log(f"figures: {drawn} drawn, {len(outcome.figures_reused)} unchanged (taken from the figure store)")
     _log(f"wrote {outcome.folder}/REPORT.md; claims: {report.summary_line(outcome.counts)}")

@@ -24,11 +24,11 @@ from repro.cache import dependency_versions
 from repro.claims import describe_tolerance
 from repro.committed import load_committed, save_committed
 from repro.errors import EXIT_CLAIMS_DIFFER, EXIT_EXPERIMENT_FAILED, EXIT_OK
+from repro.figure_jobs import FigureJob, draw_figures
 from repro.figure_store import FigureStore, figure_key
 from repro.metrics import metric_inputs
 from repro.plan import Plan
 from repro.plotting import KEEP_FIGURES
-from repro.registry import get_figure_kind
 from repro.results import AtomicFolder, Result, to_json
 from repro.sensitivity import write_sensitivity
 from repro.verdicts import CHECK, NOT_EVALUATED, Counts, assumption_table, counts, judge_all
@@ -156,9 +156,10 @@ def committed_columns(plan: Plan) -> dict[str, set[str] | None]:
 
 
 def write(plan: Plan, ran: Mapping[str, Result], sources: Mapping[str, str], results_dir: Path,
-          command: str, figures: FigureStore | None = None) -> Outcome:
+          command: str, figures: FigureStore | None = None, jobs: int = 1) -> Outcome:
     """Write the paper's results folder (module docstring); a figure whose content address is in
-    ``figures`` is copied from there instead of drawn."""
+    ``figures`` is copied from there instead of drawn, the others are drawn in ``jobs`` processes
+    (:func:`repro.figure_jobs.draw_figures`; 0: one per core)."""
     folder = Path(results_dir) / plan.key
     baseline = {name: ran[name] for name in plan.selected if name in ran}
     with AtomicFolder(folder, keep=plan.partial) as tmp:
@@ -176,32 +177,42 @@ def write(plan: Plan, ran: Mapping[str, Result], sources: Mapping[str, str], res
         captions: dict[str, list[str]] = dict(old.get("figure_notes", {}))
         figures_failed: list[str] = []
         reused: list[str] = []
+        keep = KEEP_FIGURES.get() is not None
+        todo: list[FigureJob] = []
+        found: dict[str, tuple[str, list[str]]] = {}  # figure -> ("missing" | "reused", captions)
+        keys: dict[str, str] = {}
         for fid, spec in plan.figures.items():
             names = spec["experiments"] + [r for p in spec.get("panels") or [] for r in p.get("runs") or []]
             missing = [n for n in names if n not in drawable or drawable[n].data.empty]
             if missing:
-                captions[fid] = [f"not drawn: no data for {', '.join(missing)}"]
+                found[fid] = ("missing", [f"not drawn: no data for {', '.join(missing)}"])
                 (tmp / "figures" / f"{fid}.png").unlink(missing_ok=True)
                 continue
             dest = tmp / "figures" / f"{fid}.png"
             # only figures of runs with a content address (this run's, not the committed data) are kept
             # and only when the caller does not want the figure objects themselves (repro.api)
             fkey = figure_key(fid, spec, {n: plan.runs[n].cache_key() for n in names}) \
-                if figures is not None and KEEP_FIGURES.get() is None and all(n in baseline for n in names) \
-                else None
+                if figures is not None and not keep and all(n in baseline for n in names) else None
             stored = figures.get(fkey, dest) if figures is not None and fkey is not None else None
             if stored is not None:
-                captions[fid] = stored
-                reused.append(fid)
+                found[fid] = ("reused", stored)
                 continue
-            try:
-                captions[fid] = get_figure_kind(str(spec.get("kind", "panels"))).draw(spec, drawable, dest)
-            except Exception as exc:  # noqa: BLE001 - a figure that cannot be drawn is reported
+            if fkey is not None:
+                keys[fid] = fkey
+            todo.append(FigureJob(fid, dict(spec), {n: drawable[n] for n in dict.fromkeys(names)}, dest))
+        drawn = draw_figures(todo, 1 if keep else jobs)
+        for fid in plan.figures:
+            if fid in found:
+                captions[fid] = found[fid][1]
+                if found[fid][0] == "reused":
+                    reused.append(fid)
+                continue
+            ok, notes = drawn[fid]
+            captions[fid] = notes
+            if not ok:
                 figures_failed.append(fid)
-                captions[fid] = [f"not drawn: {type(exc).__name__}: {exc}"]
-                continue
-            if figures is not None and fkey is not None:
-                figures.put(fkey, dest, captions[fid])
+            elif figures is not None and fid in keys:
+                figures.put(keys[fid], tmp / "figures" / f"{fid}.png", notes)
         entries = judge_all(plan, ran)
         old_claims = old.get("claims", {})
         claims: dict[str, dict[str, Any]] = {}
