@@ -15,6 +15,7 @@ import os
 import shlex
 import sys
 import time
+from dataclasses import dataclass
 from pathlib import Path
 from typing import Mapping
 
@@ -38,7 +39,7 @@ from repro.preflight import check_overrides, check_syntax, check_writable, hydra
 from repro.report_stamp import ReportStamps
 from repro.results import Result
 from repro.runner import DoneFn, Ran, execute, execute_all
-from repro.sweep import RESULTS_POINTER, write_job_status
+from repro.sweep import RESULTS_POINTER, gather_interrupted, write_job_status
 
 CONF_DIR = Path(__file__).resolve().parents[1] / "conf"
 
@@ -91,12 +92,29 @@ def _command(task: list[str]) -> str:
     return "repro " + " ".join(shlex.quote(o) for o in task)
 
 
-def _report(cfg: DictConfig, task: list[str], planned: Plan, ran: Mapping[str, Ran]) -> report.Outcome:
+@dataclass(frozen=True)
+class _Stores:
+    """The stores of one command under ``cache_dir`` (all None with ``cache=false``), opened once: the
+    Result cache reads its index once per process."""
+
+    results: ResultCache | None
+    stamps: ReportStamps | None
+    figures: FigureStore | None
+
+    @staticmethod
+    def of(cfg: DictConfig) -> "_Stores":
+        if not cfg.cache:
+            return _Stores(None, None, None)
+        root = Path(str(cfg.cache_dir))
+        return _Stores(ResultCache(root), ReportStamps(root), FigureStore.beside(root))
+
+
+def _report(cfg: DictConfig, task: list[str], planned: Plan, ran: Mapping[str, Ran],
+            stores: _Stores) -> report.Outcome:
     """Write one paper's results folder and say what it holds."""
     outcome = report.write(planned, {k: v.result for k, v in ran.items()},
                            {k: v.source for k, v in ran.items()}, Path(str(cfg.results_dir)), _command(task),
-                           FigureStore.beside(Path(str(cfg.cache_dir))) if cfg.cache else None,
-                           int(cfg.jobs))
+                           stores.figures, int(cfg.jobs))
     drawn = len(planned.figures) - len(outcome.figures_reused) - len(outcome.figures_failed)
     _log(f"figures: {drawn} drawn, {len(outcome.figures_reused)} unchanged (taken from the figure store)")
     _log(f"wrote {outcome.folder}/REPORT.md; claims: {report.summary_line(outcome.counts)}")
@@ -113,19 +131,12 @@ def _say_outcome(outcome: report.Outcome) -> None:
         _log(f"figures not drawn: {', '.join(outcome.figures_failed)} (errors in the report)")
 
 
-def _stamps(cfg: DictConfig) -> tuple[ResultCache, ReportStamps] | None:
-    if not cfg.cache:
-        return None
-    return ResultCache(Path(str(cfg.cache_dir))), ReportStamps(Path(str(cfg.cache_dir)))
-
-
-def _unchanged(cfg: DictConfig, task: list[str], planned: Plan) -> report.Outcome | None:
+def _unchanged(cfg: DictConfig, task: list[str], planned: Plan, stores: _Stores) -> report.Outcome | None:
     """The outcome of the paper's folder when it is current (:mod:`repro.report_stamp`), else None."""
-    stores = _stamps(cfg)
-    if stores is None:
+    if stores.stamps is None or stores.results is None:
         return None
     folder = Path(str(cfg.results_dir)) / planned.key
-    stamp = stores[1].current(planned, _command(task), stores[0], folder)
+    stamp = stores.stamps.current(planned, _command(task), stores.results, folder)
     if stamp is None:
         return None
     outcome = report.outcome_of(folder, stamp.outcome)
@@ -137,10 +148,10 @@ def _unchanged(cfg: DictConfig, task: list[str], planned: Plan) -> report.Outcom
     return outcome
 
 
-def _stamp(cfg: DictConfig, task: list[str], planned: Plan, outcome: report.Outcome) -> None:
-    stores = _stamps(cfg)
-    if stores is not None:
-        stores[1].record(planned, _command(task), stores[0], outcome.folder, report.outcome_record(outcome, planned.figures))
+def _stamp(task: list[str], planned: Plan, outcome: report.Outcome, stores: _Stores) -> None:
+    if stores.stamps is not None and stores.results is not None:
+        stores.stamps.record(planned, _command(task), stores.results, outcome.folder,
+                             report.outcome_record(outcome, planned.figures))
 
 
 def run_paper(cfg: DictConfig, task: list[str]) -> report.Outcome:
@@ -148,26 +159,27 @@ def run_paper(cfg: DictConfig, task: list[str]) -> report.Outcome:
     is left as it is."""
     planned = make_plan(cfg, task)
     _announce(planned)
-    unchanged = _unchanged(cfg, task, planned)
+    stores = _Stores.of(cfg)
+    unchanged = _unchanged(cfg, task, planned, stores)
     if unchanged is not None:
         return unchanged
-    cache = ResultCache(Path(str(cfg.cache_dir))) if cfg.cache else None
     progress = Progress()
-    ran = execute(planned, cache, int(cfg.jobs), progress, _done(progress))
+    ran = execute(planned, stores.results, int(cfg.jobs), progress, _done(progress))
     progress.clear()
-    outcome = _report(cfg, task, planned, ran)
-    _stamp(cfg, task, planned, outcome)
+    outcome = _report(cfg, task, planned, ran, stores)
+    _stamp(task, planned, outcome, stores)
     return outcome
 
 
 def _paper_config(cfg: DictConfig, overrides: list[str]) -> DictConfig:
     """The composed config of one paper of ``paper=all`` (from the plan memo when it holds it)."""
+    if not cfg.cache:
+        return compose(config_name="config", overrides=overrides)
+
     def composed(o: list[str]) -> dict:
         data = OmegaConf.to_container(compose(config_name="config", overrides=o), resolve=True)
         assert isinstance(data, dict)
         return data
-    if not cfg.cache:
-        return compose(config_name="config", overrides=overrides)
     return OmegaConf.create(PlanMemo(Path(str(cfg.cache_dir))).top_config(overrides, composed))
 
 
@@ -183,25 +195,25 @@ def run_all(cfg: DictConfig, task: list[str]) -> int:
                 f"jobs={int(cfg.jobs)}", f"max_samples={int(cfg.max_samples)}"]
     plans, tasks, cfgs = [], [], []
     codes: list[int] = []
+    stores = _Stores.of(cfg)  # every paper's cache_dir is cfg's (settings above)
     for key in papers():
         paper_cfg = _paper_config(cfg, [f"paper={key}", *keep, *settings])
         paper_task = [f"paper={key}", *keep]
         planned = make_plan(paper_cfg, paper_task)
         _announce(planned)
-        unchanged = _unchanged(paper_cfg, paper_task, planned)
+        unchanged = _unchanged(paper_cfg, paper_task, planned, stores)
         if unchanged is not None:
             codes.append(unchanged.exit_code)
             continue
         plans.append(planned)
         tasks.append(paper_task)
         cfgs.append(paper_cfg)
-    cache = ResultCache(Path(str(cfg.cache_dir))) if cfg.cache else None
     progress = Progress()
-    ran = execute_all(plans, cache, int(cfg.jobs), progress, _done(progress)) if plans else []
+    ran = execute_all(plans, stores.results, int(cfg.jobs), progress, _done(progress)) if plans else []
     progress.clear()
     for c, t, p, r in zip(cfgs, tasks, plans, ran):
-        outcome = _report(c, t, p, r)
-        _stamp(c, t, p, outcome)
+        outcome = _report(c, t, p, r, stores)
+        _stamp(t, p, outcome, stores)
         codes.append(outcome.exit_code)
     index = report.write_index(Path(str(cfg.results_dir)), papers())
     _log(f"wrote {index}")
@@ -350,7 +362,10 @@ def main() -> None:
         sys.exit(128 + 13)
     except KeyboardInterrupt:
         _clear_progress_line()
-        print("repro: interrupted", file=sys.stderr, flush=True)
+        gathered = gather_interrupted()
+        print("repro: interrupted" + ("" if gathered is None else
+                                      f"; the sweep's {gathered} job(s) so far gathered in sweep.csv"),
+              file=sys.stderr, flush=True)
         sys.exit(EXIT_INTERRUPTED)
     except (HydraException, OmegaConfBaseException) as exc:
         _say_error(EXIT_BAD_INPUT, hydra_message(exc))

@@ -18,6 +18,8 @@ from __future__ import annotations
 
 import json
 import sys
+from contextvars import ContextVar
+from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
@@ -175,18 +177,51 @@ def sweep_exit_code(table: pd.DataFrame) -> int:
     return int(max(int(c) for c in table["exit_code"].fillna(_NO_RESULT_CODE)))
 
 
+@dataclass(frozen=True)
+class Sweep:
+    """A multirun under way: its folder and its swept keys."""
+
+    folder: Path
+    swept: tuple[str, ...]
+
+    @staticmethod
+    def of(config: DictConfig) -> "Sweep":
+        return Sweep(Path(str(config.hydra.sweep.dir)),
+                     tuple(str(o).partition("=")[0].lstrip("+~") for o in config.hydra.overrides.task
+                           if "," in str(o)))
+
+
+#: the multirun this process launched, from its start (so that an interrupted sweep is still gathered)
+RUNNING: ContextVar[Sweep | None] = ContextVar("RUNNING", default=None)
+
+
+def gather_interrupted() -> int | None:
+    """After Ctrl-C in a multirun: write sweep.csv / sweep.png for the jobs that finished (a job cut
+    short is a row "no result"); the number of rows, or None when no multirun was under way."""
+    sweep = RUNNING.get()
+    if sweep is None or not sweep.folder.is_dir():
+        return None
+    return len(gather(sweep.folder, list(sweep.swept)))
+
+
 class GatherSweep(Callback):
-    """Hydra callback: gather the jobs' results when a multirun ends.
+    """Hydra callback: gather the jobs' results when a multirun ends (or, through
+    :func:`gather_interrupted`, when it is interrupted).
 
     Every job that did not succeed is listed with its reason, and the multirun exits with the worst
     job's status, as a single run would (after every job has run).
     """
 
+    def on_multirun_start(self, config: DictConfig, **kwargs: Any) -> None:
+        """Remember the sweep, for :func:`gather_interrupted`."""
+        RUNNING.set(Sweep.of(config))
+
     def on_multirun_end(self, config: DictConfig, **kwargs: Any) -> None:
         """Write sweep.csv / sweep.png, list the jobs that did not succeed, exit with the worst status."""
-        sweep_dir = Path(str(config.hydra.sweep.dir))
-        swept = [str(o).partition("=")[0].lstrip("+~") for o in config.hydra.overrides.task if "," in str(o)]
-        table = gather(sweep_dir, swept)
+        sweep = Sweep.of(config)
+        RUNNING.set(None)
+        sweep_dir = sweep.folder
+        table = gather(sweep_dir, list(sweep.swept))
         print(f"[repro] sweep: {len(table)} job(s) gathered in {sweep_dir}/sweep.csv", file=sys.stderr)
         for _, row in table.iterrows():
             if row.get("status") == "ok":

@@ -568,6 +568,27 @@ def test_ctrl_c_exits_130_with_one_line(tmp_path: Path) -> None:
     assert not (tmp_path / "veldpaus1996").exists()
 
 
+def test_ctrl_c_in_a_sweep_still_gathers_the_jobs_done(tmp_path: Path) -> None:
+    """SIGINT during a sweep's second job: exit 130, and sweep.csv holds the first job's row and the
+    second as "no result" (the jobs already done are not lost with the table)."""
+    proc = subprocess.Popen([sys.executable, "-m", "repro.cli", "-m", "experiment=fig8", "cache=false",
+                             "sim.duration=0.2,200", f"hydra.sweep.dir={tmp_path}"], cwd=ROOT, env=env(),
+                            stderr=subprocess.PIPE, stdout=subprocess.PIPE, text=True)
+    deadline = time.monotonic() + 240
+    while not (tmp_path / "0" / "status.json").exists() or not (tmp_path / "1").is_dir():
+        assert proc.poll() is None and time.monotonic() < deadline, "the first job did not finish"
+        time.sleep(0.1)
+    time.sleep(0.5)
+    proc.send_signal(signal.SIGINT)
+    _, err = proc.communicate(timeout=60)
+    assert proc.returncode == 130, err
+    assert err.strip().splitlines()[-1] == "repro: interrupted; the sweep's 2 job(s) so far gathered in sweep.csv"
+    table = pd.read_csv(tmp_path / "sweep.csv")
+    assert list(table["job"]) == [0, 1]
+    assert table.loc[0, "status"] in ("ok", "claims failed") and table.loc[0, "sim.duration"] == 0.2
+    assert table.loc[1, "status"] == "no result"
+
+
 def test_help_of_its_own(monkeypatch: pytest.MonkeyPatch, capsys: pytest.CaptureFixture[str]) -> None:
     """``repro --help``: usage, the papers, the exit codes, short; Hydra's help is --hydra-help."""
     from repro import cli
