@@ -18,6 +18,7 @@ is then ``z(t)^T w`` with ``w = int z(t) f(t) dt`` (``fourier_coefficients``).
 from __future__ import annotations
 
 import numbers
+from dataclasses import dataclass, field
 from typing import Callable
 
 import numpy as np
@@ -107,6 +108,34 @@ def fourier_basis(t: ArrayLike, n_terms: int, period: float) -> np.ndarray:
     """
     Z = fourier_basis_matrix(t, n_terms, period)
     return Z[0] if np.ndim(t) == 0 else Z
+
+
+@dataclass(frozen=True)
+class FourierBasis:
+    """z(t) of eq. (20) for one ``n_terms`` and ``period``, its constants computed once: the per-evaluation
+    route of the FAT controller, the same arithmetic (hence the same values) as ``fourier_basis``."""
+
+    n_terms: int
+    period: float
+    _k: np.ndarray = field(init=False, repr=False, compare=False)  # harmonics 1..N as floats
+    _consts: tuple[float, float, float] = field(init=False, repr=False, compare=False)  # z_0, 2 pi/T, scale
+
+    def __post_init__(self) -> None:
+        object.__setattr__(self, "n_terms", _check_n_terms(self.n_terms))
+        object.__setattr__(self, "period", _check_period(self.period))
+        object.__setattr__(self, "_k", np.arange(1, (self.n_terms - 1) // 2 + 1, dtype=float))
+        object.__setattr__(self, "_consts", (1.0 / np.sqrt(self.period), 2.0 * np.pi / self.period,
+                                             np.sqrt(2.0 / self.period)))
+
+    def __call__(self, t: float) -> np.ndarray:
+        """z(t), shape (n_terms,): ``[1/sqrt(T), sqrt(2/T) cos(2 pi k t/T), sqrt(2/T) sin(2 pi k t/T)]``."""
+        z0, w, scale = self._consts
+        z = np.empty(self.n_terms)
+        z[0] = z0
+        phase = w * (float(t) * self._k)
+        z[1::2] = scale * np.cos(phase)
+        z[2::2] = scale * np.sin(phase)
+        return z
 
 
 def fourier_coefficients(f: Callable[[np.ndarray], ArrayLike], n_terms: int, period: float,
@@ -205,5 +234,5 @@ def fourier_basis_derivative(t: float, n_terms: int, period: float, order: int) 
     return z
 
 
-__all__ = ["fourier_approximation", "fourier_basis", "fourier_basis_derivative", "fourier_basis_matrix",
+__all__ = ["FourierBasis", "fourier_approximation", "fourier_basis", "fourier_basis_derivative", "fourier_basis_matrix",
            "fourier_coefficients"]

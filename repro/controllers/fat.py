@@ -36,6 +36,12 @@ b = n_terms, so n_z = 4 + 12 n_terms. With ``derivative_source="estimated"`` or 
 reference model needs no further state: tau_d' and tau_d'' are functions of (t, q, q', tau, tau', W) (the
 weights' rates are the update law); ``"differentiator"`` appends its scaled state eta (3x2),
 n_z = 10 + 12 n_terms.
+
+``evaluate`` (the simulation's call) computes u and z' in scalars for the two links (``_evaluate_scalar``:
+one product for all twelve estimates, one for the rank-one weight rates, one 8 x 12 product for (16), b and
+the reference model; the estimated rates from ``W z``, ``W z'``, ``W z''``); ``_solve`` is the general route
+of the same equations (used for the oracle source ``"plant"``, the logged signals and V), and the tests hold
+the two equal to rounding.
 """
 
 from __future__ import annotations
@@ -46,12 +52,31 @@ from typing import Any
 import numpy as np
 from scipy.linalg import solve_continuous_lyapunov
 
-from repro.analysis.fourier import _check_n_terms, _check_period, fourier_basis, fourier_basis_derivative
+from repro.analysis.fourier import FourierBasis, _check_n_terms, _check_period, fourier_basis_derivative
 from repro.controllers.base import ContinuousLaw, ControlOutput
 from repro.controllers.known_robot import (diag_gain, joint_desired_state, joint_reference,
                                            joint_reference_rates, matching_matrices, positive)
 
 _NAMES = ("D", "C", "g", "h")
+
+
+@dataclass(frozen=True)
+class _ScalarGains:
+    """The constants of ``FATAdaptive._evaluate_scalar`` (2 links), computed once.
+
+    ``L`` maps ``[x_p (4), x_m (4), tau_dd (2), h^ (2)]`` to ``[u (16), b = C_m e_m (19), x_m' (9)]``:
+    rows ``[Theta, 0, Psi, I]``, ``[C_m, -C_m, 0, 0]``, ``[0, A_m, B_m, 0]``.
+    """
+
+    lam: tuple[float, float]  # diagonal of Lambda
+    kd: tuple[float, float]  # diagonal of K_d
+    K: tuple[float, float]  # joint stiffnesses (tau = K (theta - q))
+    L: np.ndarray  # (8, 12), see above
+    neg_gamma: np.ndarray  # (12, 1): -gamma of each weight row (D11, D12, D21, D22, C.., g1, g2, h1, h2)
+    sigma: float
+    c_rate: float  # 2 zeta_r / omega_r (K_r^-1 B_r)
+    omega_r2: float  # omega_r^2 (K_r, J_r = I)
+    w_f: float  # differentiator bandwidth
 
 
 @dataclass(frozen=True)
@@ -119,6 +144,9 @@ class FATAdaptive(ContinuousLaw):
     _mm: dict = field(init=False, repr=False)
     _P: np.ndarray = field(init=False, repr=False)
     _gam: dict = field(init=False, repr=False)
+    _basis: FourierBasis = field(init=False, repr=False)
+    _scalar: _ScalarGains = field(init=False, repr=False)
+    _gamma_rows: tuple = field(init=False, repr=False)  # gamma of the weight rows D11..D22, C11..C22, g1, g2
 
     def __post_init__(self) -> None:
         object.__setattr__(self, "_lam", diag_gain("Lambda", self.Lambda, 2))
@@ -155,6 +183,18 @@ class FATAdaptive(ContinuousLaw):
         object.__setattr__(self, "_mm", mm)
         P = solve_continuous_lyapunov(mm["A_m"].T, -qm * np.eye(4))
         object.__setattr__(self, "_P", 0.5 * (P + P.T))
+        object.__setattr__(self, "_basis", FourierBasis(int(self.n_terms), float(self.period)))
+        C_m = self.C_m
+        L = np.zeros((8, 12))
+        L[:2, :4], L[:2, 8:10], L[:2, 10:] = mm["Theta"], mm["Psi"], np.eye(2)
+        L[2:4, :4], L[2:4, 4:8] = C_m, -C_m
+        L[4:, 4:8], L[4:, 8:10] = mm["A_m"], mm["B_m"]
+        rows = np.repeat([self._gam[nm] for nm in _NAMES], [4, 4, 2, 2])
+        object.__setattr__(self, "_gamma_rows", tuple(rows[:10].tolist()))
+        object.__setattr__(self, "_scalar", _ScalarGains(
+            lam=(float(self._lam[0, 0]), float(self._lam[1, 1])), kd=(float(self._kd[0, 0]), float(self._kd[1, 1])),
+            K=(float(m.K[0]), float(m.K[1])), L=L, neg_gamma=-rows[:, None], sigma=float(self.sigma),
+            c_rate=2.0 * zt / w, omega_r2=w**2, w_f=float(self.differentiator_bandwidth)))
 
     # --- state layout --------------------------------------------------------------------------
     @property
@@ -186,7 +226,8 @@ class FATAdaptive(ContinuousLaw):
         return out
 
     def basis(self, t: float) -> np.ndarray:
-        return fourier_basis(float(t), int(self.n_terms), float(self.period))
+        """z(t) of (20) (``repro.analysis.fourier``)."""
+        return self._basis(t)
 
     def estimates(self, t: float, z: np.ndarray) -> dict[str, np.ndarray]:
         """D^, C^, g^, h^ at time t (eq. 20 without eps)."""
@@ -359,8 +400,131 @@ class FATAdaptive(ContinuousLaw):
         return z
 
     def evaluate(self, t: float, q: np.ndarray, qd: np.ndarray, z: np.ndarray) -> ControlOutput:
-        out = self._solve(t, q, qd, z)
-        return ControlOutput(out["u"], out["z_dot"])
+        """u of (16) and z' of (7), (25): the scalar route, except for the diagnostic oracle
+        ``derivative_source="plant"`` (the general ``_solve``)."""
+        if self.reference_model == "full" and self.derivative_source == "plant":
+            out = self._solve(t, q, qd, z)
+            return ControlOutput(out["u"], out["z_dot"])
+        return self._evaluate_scalar(t, q, qd, z)
+
+    def _evaluate_scalar(self, t: float, q: np.ndarray, qd: np.ndarray, z: np.ndarray) -> ControlOutput:
+        """``_solve``'s u and z' in scalars for the two links (the reduced model, the differentiator or the
+        estimated rates): the same equations (14), (16), (19), (25), (7), the differentiator of
+        ``_differentiator_rate`` and the rates of ``_tau_d_rates``, equal to rounding
+        (tests/controllers/test_fat.py)."""
+        g = self._scalar
+        b = int(self.n_terms)
+        z = np.asarray(z, dtype=float)
+        q1, q2, th1, th2 = np.asarray(q, dtype=float).tolist()
+        w1, w2, om1, om2 = np.asarray(qd, dtype=float).tolist()
+        zz = self._basis(t)
+        Wm = z[4:4 + 12 * b].reshape(12, b)  # rows D11, D12, D21, D22, C11, .., C22, g1, g2, h1, h2
+        est = (Wm @ zz).tolist()  # (20)
+        D11, D12, D21, D22, C11, C12, C21, C22, g1, g2, h1, h2 = est
+        (r1, r2), (rv1, rv2), (ra1, ra2) = (a.tolist() for a in
+                                            joint_reference(self.model, self.trajectory, t, self.elbow))
+        l1, l2 = g.lam
+        e1, e2, f1, f2 = q1 - r1, q2 - r2, w1 - rv1, w2 - rv2  # e, e'
+        s1, s2 = f1 + l1 * e1, f2 + l2 * e2
+        v1, v2 = rv1 - l1 * e1, rv2 - l2 * e2
+        a1, a2 = ra1 - l1 * f1, ra2 - l2 * f2  # v'
+        k1, k2 = g.kd
+        td1 = g1 + (D11 * a1 + D12 * a2) + (C11 * v1 + C12 * v2) - k1 * s1  # (14)
+        td2 = g2 + (D21 * a1 + D22 * a2) + (C21 * v1 + C22 * v2) - k2 * s2
+        K1, K2 = g.K
+        x_p = [K1 * (th1 - q1), K2 * (th2 - q2), K1 * (om1 - w1), K2 * (om2 - w2)]
+        coef = [s1 * a1, s1 * a2, s2 * a1, s2 * a2, s1 * v1, s1 * v2, s2 * v1, s2 * v2, s1, s2]
+        tdd1, tdd2 = td1, td2
+        n_w = 4 + 12 * b
+        if self._uses_differentiator:
+            y01, y02, y11, y12, y21, y22 = z[n_w:n_w + 6].tolist()
+            wf = g.w_f
+            d1, d2 = td1 - y01, td2 - y02
+            dy = [wf * (y11 + 3.0 * d1), wf * (y12 + 3.0 * d2), wf * (y21 + 3.0 * d1), wf * (y22 + 3.0 * d2),
+                  wf * d1, wf * d2]
+            rate1, rate2, acc1, acc2 = wf * y11, wf * y12, wf * wf * y21, wf * wf * y22  # tau_d', tau_d''
+        elif self.reference_model == "full":
+            rate1, rate2, acc1, acc2 = self._estimated_rates_scalar(
+                t, Wm, zz, est, coef, (w1, w2), x_p, (f1, f2), (s1, s2, v1, v2, a1, a2), (ra1, ra2))
+        if self.reference_model == "full":  # tau_dd = tau_d + K_r^-1 (B_r tau_d' + J_r tau_d''), J_r = I
+            tdd1 = td1 + g.c_rate * rate1 + acc1 / g.omega_r2
+            tdd2 = td2 + g.c_rate * rate2 + acc2 / g.omega_r2
+        Y = g.L @ np.array(x_p + z[:4].tolist() + [tdd1, tdd2, h1, h2])  # u (16), b (19), x_m' (9)
+        z_dot = np.empty(self.n_z)
+        z_dot[:4] = Y[4:]
+        dW = z_dot[4:n_w].reshape(12, b)  # (25): -gamma (coefficient z + sigma w), written into z_dot
+        np.multiply(np.array(coef + Y[2:4].tolist())[:, None], zz, out=dW)
+        dW += g.sigma * Wm
+        dW *= g.neg_gamma
+        if self._uses_differentiator:
+            z_dot[n_w:] = dy
+        return ControlOutput(Y[:2], z_dot)
+
+    def _estimated_rates_scalar(self, t: float, Wm: np.ndarray, zz: np.ndarray, est: list[float],
+                                coef: list[float], w: tuple[float, float], x_p: list[float],
+                                ed: tuple[float, float], sva: tuple[float, ...], acc_d: tuple[float, float]
+                                ) -> tuple[float, float, float, float]:
+        """(tau_d1', tau_d2', tau_d1'', tau_d2'') of ``_tau_d_rates`` for ``derivative_source="estimated"``
+        in scalars. With ``c`` the coefficients of the update law (25) (``dW = -gamma (c z^T + sigma W)``)
+        and ``c'`` their rates, the rates of the estimates need only ``W z``, ``W z'``, ``W z''`` and two
+        dot products of the basis::
+
+            (W z)'  = dW z + W z' = -gamma (c |z|^2 + sigma W z) + W z'
+            (W z)'' = -gamma (c' |z|^2 + c z.z' + sigma dW z) + 2 dW z' + W z'',
+            dW z'   = -gamma (c z.z' + sigma W z')
+
+        q'' and q''' from eq. (3) with D^, C^, g^ (``_link_accel_jerk``) by Cramer's rule; ``ed`` = e',
+        ``sva`` = (s, v, v'), ``acc_d`` = q_d''."""
+        g = self._scalar
+        b, T, sg = int(self.n_terms), float(self.period), g.sigma
+        z1, z2 = fourier_basis_derivative(t, b, T, 1), fourier_basis_derivative(t, b, T, 2)
+        W10 = Wm[:10]
+        E1w, E2w = (W10 @ z1).tolist(), (W10 @ z2).tolist()
+        n00, n01 = float(zz @ zz), float(zz @ z1)
+        gam = self._gamma_rows
+        dWzz = [-gm * (c * n00 + sg * e) for gm, c, e in zip(gam, coef, est)]
+        dWz1 = [-gm * (c * n01 + sg * e) for gm, c, e in zip(gam, coef, E1w)]
+        E1 = [p + r for p, r in zip(dWzz, E1w)]
+        D11, D12, D21, D22, C11, C12, C21, C22, g1, g2 = est[:10]
+        dD11, dD12, dD21, dD22, dC11, dC12, dC21, dC22, dg1, dg2 = E1
+        w1, w2 = w
+        tau1, tau2, taud1, taud2 = x_p
+        det = D11 * D22 - D12 * D21
+        p1 = tau1 - (C11 * w1 + C12 * w2) - g1  # q'' = D^-1 (tau - C q' - g)
+        p2 = tau2 - (C21 * w1 + C22 * w2) - g2
+        qdd1, qdd2 = (D22 * p1 - D12 * p2) / det, (D11 * p2 - D21 * p1) / det
+        # q''' = D^-1 (tau' - D' q'' - C' q' - C q'' - g')
+        p1 = taud1 - (dD11 * qdd1 + dD12 * qdd2) - (dC11 * w1 + dC12 * w2) - (C11 * qdd1 + C12 * qdd2) - dg1
+        p2 = taud2 - (dD21 * qdd1 + dD22 * qdd2) - (dC21 * w1 + dC22 * w2) - (C21 * qdd1 + C22 * qdd2) - dg2
+        qddd1, qddd2 = (D22 * p1 - D12 * p2) / det, (D11 * p2 - D21 * p1) / det
+        (j1, j2), (k1, k2) = (a.tolist() for a in joint_reference_rates(
+            self.model, self.trajectory, t, self.elbow, acc=np.array(acc_d)))  # q_d''', q_d''''
+        l1, l2 = g.lam
+        f1, f2 = ed
+        s1, s2, v1, v2, a1, a2 = sva
+        e21, e22 = qdd1 - acc_d[0], qdd2 - acc_d[1]  # e''
+        e31, e32 = qddd1 - j1, qddd2 - j2  # e'''
+        sd1, sd2 = e21 + l1 * f1, e22 + l2 * f2  # s'
+        sdd1, sdd2 = e31 + l1 * e21, e32 + l2 * e22  # s''
+        ad1, ad2 = j1 - l1 * e21, j2 - l2 * e22  # v''
+        add1, add2 = k1 - l1 * e31, k2 - l2 * e32  # v'''
+        dcoef = [sd1 * a1 + s1 * ad1, sd1 * a2 + s1 * ad2, sd2 * a1 + s2 * ad1, sd2 * a2 + s2 * ad2,
+                 sd1 * v1 + s1 * a1, sd1 * v2 + s1 * a2, sd2 * v1 + s2 * a1, sd2 * v2 + s2 * a2, sd1, sd2]
+        E2 = [-gm * (dc * n00 + c * n01 + sg * p) + 2.0 * r + e2
+              for gm, dc, c, p, r, e2 in zip(gam, dcoef, coef, dWzz, dWz1, E2w)]
+        ddD11, ddD12, ddD21, ddD22, ddC11, ddC12, ddC21, ddC22, ddg1, ddg2 = E2
+        kd1, kd2 = g.kd
+        rate1 = (dg1 + (dD11 * a1 + dD12 * a2) + (D11 * ad1 + D12 * ad2) + (dC11 * v1 + dC12 * v2)
+                 + (C11 * a1 + C12 * a2) - kd1 * sd1)
+        rate2 = (dg2 + (dD21 * a1 + dD22 * a2) + (D21 * ad1 + D22 * ad2) + (dC21 * v1 + dC22 * v2)
+                 + (C21 * a1 + C22 * a2) - kd2 * sd2)
+        acc1 = (ddg1 + (ddD11 * a1 + ddD12 * a2) + 2.0 * (dD11 * ad1 + dD12 * ad2) + (D11 * add1 + D12 * add2)
+                + (ddC11 * v1 + ddC12 * v2) + 2.0 * (dC11 * a1 + dC12 * a2) + (C11 * ad1 + C12 * ad2)
+                - kd1 * sdd1)
+        acc2 = (ddg2 + (ddD21 * a1 + ddD22 * a2) + 2.0 * (dD21 * ad1 + dD22 * ad2) + (D21 * add1 + D22 * add2)
+                + (ddC21 * v1 + ddC22 * v2) + 2.0 * (dC21 * a1 + dC22 * a2) + (C21 * ad1 + C22 * ad2)
+                - kd2 * sdd2)
+        return rate1, rate2, acc1, acc2
 
     def true_values(self, q: np.ndarray, qd: np.ndarray, u: np.ndarray) -> dict[str, np.ndarray]:
         """The true D, C, g and h = J q'' + B q' (q'' from the plant under u)."""

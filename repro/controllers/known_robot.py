@@ -32,6 +32,7 @@ branch ``q2 > 0``, the branch of the initial configuration of sec. 3).
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass, field
 from typing import Any
 
@@ -67,18 +68,38 @@ def positive(name: str, value: Any, allow_zero: bool = False) -> float:
 
 def joint_reference(model: Any, trajectory: Any, t: float, elbow: int = 1
                     ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-    """(q_d, q_d', q_d'') of the links from the end-point trajectory (pos, vel, acc) at t."""
+    """(q_d, q_d', q_d'') of the links from the end-point trajectory (pos, vel, acc) at t.
+
+    In scalars for the 2-link arm (a per-evaluation route of the controllers): ``q_d`` by the closed-form
+    inverse kinematics of ``model.inverse_kinematics`` (the same branch, wrap and reach check),
+    ``q_d' = J^-1 x_d'`` and ``q_d'' = J^-1 (x_d'' - J' q_d')`` by Cramer's rule with the end-point Jacobian
+    ``J = [[-l1 s1 - l2 s12, -l2 s12], [l1 c1 + l2 c12, l2 c12]]`` (``model.jacobian``)."""
     pos, vel, acc = trajectory(t)
-    qd = model.inverse_kinematics(float(pos[0]), float(pos[1]), elbow=elbow)
-    Jac = model.jacobian(qd)
-    qd_dot = np.linalg.solve(Jac, vel)
-    a, b = qd[0], qd[0] + qd[1]
-    wa, wb = qd_dot[0], qd_dot[0] + qd_dot[1]
+    x, y = float(pos[0]), float(pos[1])
+    vx, vy = float(vel[0]), float(vel[1])
+    ax, ay = float(acc[0]), float(acc[1])
+    if elbow not in (1, -1):
+        raise ValueError(f"elbow must be +1 or -1, got {elbow!r}")
+    l1, l2 = float(model.l1), float(model.l2)
+    r2 = x * x + y * y
+    c2 = (r2 - l1 * l1 - l2 * l2) / (2.0 * l1 * l2)
+    if not math.isfinite(c2) or abs(c2) > 1.0 + 1e-12:
+        raise ValueError(f"end point ({x}, {y}) is out of reach (|r| = {math.sqrt(r2):.6g} m, "
+                         f"reach [{abs(l1 - l2):.6g}, {l1 + l2:.6g}] m)")
+    q2 = elbow * math.acos(min(1.0, max(-1.0, c2)))
+    q1 = math.atan2(y, x) - math.atan2(l2 * math.sin(q2), l1 + l2 * math.cos(q2))
+    q1 = (q1 + math.pi) % (2.0 * math.pi) - math.pi
+    b = q1 + q2
+    s1, c1, s12, c12 = math.sin(q1), math.cos(q1), math.sin(b), math.cos(b)
+    j11, j12, j21, j22 = -l1 * s1 - l2 * s12, -l2 * s12, l1 * c1 + l2 * c12, l2 * c12
+    det = j11 * j22 - j12 * j21
+    w1, w2 = (j22 * vx - j12 * vy) / det, (j11 * vy - j21 * vx) / det
+    wa, wb = w1, w1 + w2
     # J' q_d' (the velocity-product term of the end-point acceleration)
-    jdot_qd = np.array([-model.l1 * np.cos(a) * wa**2 - model.l2 * np.cos(b) * wb**2,
-                        -model.l1 * np.sin(a) * wa**2 - model.l2 * np.sin(b) * wb**2])
-    qd_ddot = np.linalg.solve(Jac, acc - jdot_qd)
-    return qd, qd_dot, qd_ddot
+    rx = ax + l1 * c1 * wa * wa + l2 * c12 * wb * wb
+    ry = ay + l1 * s1 * wa * wa + l2 * s12 * wb * wb
+    return (np.array([q1, q2]), np.array([w1, w2]),
+            np.array([(j22 * rx - j12 * ry) / det, (j11 * ry - j21 * rx) / det]))
 
 
 def joint_reference_rates(model: Any, trajectory: Any, t: float, elbow: int = 1, dt: float = 1.0e-3,

@@ -28,11 +28,14 @@ As one mechanical system of ``n = 4``, ``m = 2``::
     H = [[0, 0], [0, 0], [1, 0], [0, 1]]   (the motor torques u act on theta only).
 
 The Coriolis matrix built by the mixin from the Christoffel symbols of ``M`` has ``link_coriolis`` as its
-upper-left block and zeros elsewhere (``J`` is constant).
+upper-left block and zeros elsewhere (``J`` is constant). ``accelerations`` solves (1)-(2) in scalars (the
+block structure of ``M``, a 2 x 2 link solve), the simulation's per-evaluation route; the mixin's general
+``M^-1 (H u - C q' - forces)`` is the second route it is tested against.
 """
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -64,6 +67,7 @@ class Planar2FlexibleJoint(MechanicalModel):
     g: float = 9.81  # [m/s^2] gravitational acceleration, along -y (0 = horizontal plane)
     n: int = field(default=4, init=False)
     m: int = field(default=2, init=False)
+    _consts: tuple[float, ...] = field(init=False, repr=False, compare=False)
 
     output_names = ("x", "y")  # names of the entries of output(q)
 
@@ -79,6 +83,9 @@ class Planar2FlexibleJoint(MechanicalModel):
             for i, v in enumerate(values):
                 require_positive(f"model.{name}[{i}]", float(v), allow_zero=allow_zero)
             object.__setattr__(self, name, tuple(float(v) for v in values))
+        a1, a2, a3 = self._a
+        object.__setattr__(self, "_consts", (a1, a2, a3, (self.m1 * self.lc1 + self.m2 * self.l1) * self.g,
+                                             self.m2 * self.lc2 * self.g))
 
     # --- the link (rigid-arm) part ---------------------------------------------------------------
     @property
@@ -145,6 +152,31 @@ class Planar2FlexibleJoint(MechanicalModel):
         return dD, dC, np.array([dg1, dg12])
 
     # --- the model contract ----------------------------------------------------------------------
+    def accelerations(self, q: np.ndarray, qd: np.ndarray, u: np.ndarray) -> np.ndarray:
+        """Forward dynamics of (1)-(2) in scalars: ``D q'' = tau - C q' - g`` (Cramer's rule, D is SPD with
+        ``det D = D11 D22 - D12^2 > 0``) and ``J theta'' = u - B theta' - tau``, ``tau = K (theta - q)``.
+
+        The same equations as ``MechanicalModel.accelerations`` (``M^-1 (H u - C q' - forces)`` with
+        ``M = blockdiag(D, J)`` and the Christoffel C), to rounding; a few microseconds instead of the
+        general route's 4 x 4 solve and Christoffel sums.
+        """
+        q1, q2, th1, th2 = np.asarray(q, dtype=float).tolist()
+        w1, w2, om1, om2 = np.asarray(qd, dtype=float).tolist()
+        u1, u2 = np.asarray(u, dtype=float).tolist()
+        a1, a2, a3, gc1, gc2 = self._consts
+        (J1, J2), (B1, B2), (K1, K2) = self.J, self.B, self.K
+        c2, s2 = math.cos(q2), math.sin(q2)
+        d11, d12 = a1 + 2.0 * a3 * c2, a2 + a3 * c2
+        h = -a3 * s2
+        tau1, tau2 = K1 * (th1 - q1), K2 * (th2 - q2)
+        g2 = gc2 * math.cos(q1 + q2)
+        g1 = gc1 * math.cos(q1) + g2
+        r1 = tau1 - (h * w2 * w1 + h * (w1 + w2) * w2) - g1  # tau - C q' - g, C = [[h q2', h (q1' + q2')],
+        r2 = tau2 + h * w1 * w1 - g2  # [-h q1', 0]]
+        det = d11 * a2 - d12 * d12
+        return np.array([(a2 * r1 - d12 * r2) / det, (d11 * r2 - d12 * r1) / det,
+                         (u1 - B1 * om1 - tau1) / J1, (u2 - B2 * om2 - tau2) / J2])
+
     def mass_matrix(self, q: np.ndarray) -> np.ndarray:
         """M(q) = blockdiag(D(q), J) (4 x 4)."""
         q = np.asarray(q, dtype=float)

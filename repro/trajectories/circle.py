@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
 
 import numpy as np
@@ -32,8 +33,8 @@ class Circle:
 
     def __call__(self, t: float) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
         """Desired position, velocity and acceleration at time t [m, m/s, m/s^2]."""
-        a = self.omega * t + self.phase
-        c, s = np.cos(a), np.sin(a)
+        a = float(self.omega * t + self.phase)
+        c, s = math.cos(a), math.sin(a)  # the values of np.cos, np.sin on a scalar, without the ufunc call
         R, w = self.radius, self.omega
         pos = np.array([self.center[0] + R * c, self.center[1] + R * s])
         vel = np.array([-R * w * s, R * w * c])

@@ -7,6 +7,7 @@ import pytest
 from numpy.testing import assert_allclose
 
 from repro.analysis.fourier import (
+    FourierBasis,
     fourier_approximation,
     fourier_basis,
     fourier_basis_derivative,
@@ -155,3 +156,17 @@ def test_basis_derivative_matches_central_differences(order: int) -> None:
     assert_allclose(fourier_basis_derivative(t, 9, T, 0), fourier_basis(t, 9, T))
     with pytest.raises(ValueError, match="order"):
         fourier_basis_derivative(t, 9, T, -1)
+
+
+@pytest.mark.parametrize("n_terms, period", [(1, 3.0), (5, T), (41, 100.0)])
+def test_fourier_basis_object_is_fourier_basis_bit_for_bit(n_terms: int, period: float) -> None:
+    """FourierBasis (constants computed once, the controller's route) gives exactly fourier_basis's values."""
+    basis = FourierBasis(n_terms, period)
+    for t in np.random.default_rng(4).uniform(-50.0, 250.0, 200):
+        np.testing.assert_array_equal(basis(t), fourier_basis(t, n_terms, period))
+
+
+@pytest.mark.parametrize("n_terms, period, key", [(4, 1.0, "controller.n_terms"), (5, 0.0, "controller.period")])
+def test_fourier_basis_object_names_the_key(n_terms: int, period: float, key: str) -> None:
+    with pytest.raises(ValueError, match=key):
+        FourierBasis(n_terms, period)

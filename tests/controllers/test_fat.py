@@ -132,3 +132,42 @@ def test_printed_kd_does_not_track_with_the_reduced_reference_model():
     err = _end_point_errors(FATAdaptive(MODEL, CIRCLE, n_terms=11, K_d=(0.1, 0.1), reference_model="reduced"),
                             2.0)
     assert np.max(err[-5:]) > 0.1
+
+
+@pytest.mark.parametrize("overrides", [
+    {"K_d": (0.1, 0.1), "gamma_g": 2000.0, "derivative_source": "differentiator"},  # the run of record
+    {"reference_model": "reduced", "gamma_g": 500.0},
+    {"derivative_source": "estimated", "gamma_g": 500.0},
+    {"derivative_source": "estimated", "K_d": (0.1, 0.3), "Lambda": (5.0, 2.0), "sigma": 0.3, "gamma_D": 2.0,
+     "gamma_h": 0.3, "n_terms": 7, "period": 10.0},
+    {"derivative_source": "differentiator", "omega_r": 300.0, "zeta_r": 0.7, "q_m": 6.0, "sigma": 0.0},
+])
+def test_scalar_route_equals_the_general_route(overrides):
+    """evaluate's scalar route (the simulation's call) gives _solve's u and z' (the general route of
+    (14), (16), (25), (7)) to rounding on random states, weights and times."""
+    ctrl = FATAdaptive(MODEL, CIRCLE, **overrides)
+    rng = np.random.default_rng(7)
+    for _ in range(100):
+        t = rng.uniform(0.0, 10.0)
+        links = np.array([0.3, 1.2]) + 0.3 * rng.standard_normal(2)
+        q = np.concatenate([links, links + 0.05 * rng.standard_normal(2)])
+        qd = rng.standard_normal(4)
+        z = 0.3 * rng.standard_normal(ctrl.n_z)
+        W = ctrl.unpack(z)  # views: D^ away from singular (the estimated rates invert it)
+        c = 1.0 / ctrl.basis(t)[0]
+        W["D"][0, 0, 0] += c * 0.5
+        W["D"][1, 1, 0] += c * 0.2
+        fast = ctrl._evaluate_scalar(t, q, qd, z)
+        general = ctrl._solve(t, q, qd, z)
+        for got, want in ((fast.u, general["u"]), (fast.z_dot, general["z_dot"])):
+            np.testing.assert_allclose(got, want, rtol=1e-11, atol=1e-12 * np.max(np.abs(want)))
+
+
+def test_plant_source_evaluates_by_the_general_route():
+    """The oracle derivative source keeps _solve (the model's true D, C, g and their rates)."""
+    ctrl = FATAdaptive(MODEL, CIRCLE, derivative_source="plant")
+    t, q, qd = 1.1, np.array([0.3, 1.2, 0.31, 1.19]), np.array([0.1, -0.2, 0.3, 0.0])
+    z = ctrl.initial_state(t, q, qd)
+    out, general = ctrl.evaluate(t, q, qd, z), ctrl._solve(t, q, qd, z)
+    np.testing.assert_array_equal(out.u, general["u"])
+    np.testing.assert_array_equal(out.z_dot, general["z_dot"])

@@ -25,6 +25,36 @@ def test_joint_reference_matches_end_point():
         np.testing.assert_allclose(qdd, (qdp - qdm) / (2 * h), atol=1e-6)
 
 
+def test_scalar_joint_reference_equals_the_model_route():
+    """The scalar q_d, q_d', q_d'' equal the route through model.inverse_kinematics, model.jacobian and
+    np.linalg.solve (J q_d' = x_d', J q_d'' = x_d'' - J' q_d') to rounding, on both elbow branches."""
+    rng = np.random.default_rng(5)
+    circle = Circle(radius=0.3, omega=1.7, center=(0.4, 0.7), phase=0.3)
+    for t in rng.uniform(-5.0, 20.0, 100):
+        for elbow in (1, -1):
+            q, qd, qdd = joint_reference(MODEL, circle, t, elbow)
+            pos, vel, acc = circle(t)
+            q_ref = MODEL.inverse_kinematics(pos[0], pos[1], elbow=elbow)
+            Jac = MODEL.jacobian(q_ref)
+            qd_ref = np.linalg.solve(Jac, vel)
+            a, b = q_ref[0], q_ref[0] + q_ref[1]
+            wa, wb = qd_ref[0], qd_ref[0] + qd_ref[1]
+            jdot_qd = np.array([-MODEL.l1 * np.cos(a) * wa**2 - MODEL.l2 * np.cos(b) * wb**2,
+                                -MODEL.l1 * np.sin(a) * wa**2 - MODEL.l2 * np.sin(b) * wb**2])
+            qdd_ref = np.linalg.solve(Jac, acc - jdot_qd)
+            np.testing.assert_allclose(q, q_ref, rtol=1e-13, atol=1e-13)
+            np.testing.assert_allclose(qd, qd_ref, rtol=1e-11, atol=1e-12)
+            np.testing.assert_allclose(qdd, qdd_ref, rtol=1e-11, atol=1e-12)
+
+
+def test_joint_reference_out_of_reach_and_bad_elbow():
+    far = Circle(radius=0.1, omega=1.0, center=(3.0, 0.0))
+    with pytest.raises(ValueError, match="out of reach"):
+        joint_reference(MODEL, far, 0.0)
+    with pytest.raises(ValueError, match="elbow"):
+        joint_reference(MODEL, CIRCLE, 0.0, elbow=0)
+
+
 def test_model_matching():
     mm = matching_matrices(np.diag([0.02, 0.01]), np.diag([5.0, 4.0]), np.diag([100.0, 100.0]),
                            np.eye(2), 3.0 * np.eye(2), 4.0 * np.eye(2))

@@ -241,3 +241,18 @@ def test_link_dynamics_rates_match_central_differences(model: Planar2FlexibleJoi
     rates = model.link_dynamics_rates(q, qd, qdd)
     for k in range(3):
         assert_allclose(rates[k], (at(h)[k] - at(-h)[k]) / (2 * h), rtol=1e-6, atol=1e-7)
+
+
+def test_scalar_accelerations_equal_the_general_route(model: Planar2FlexibleJoint) -> None:
+    """The scalar forward dynamics of (1)-(2) equal the mixin's M^-1 (H u - C q' - forces) (Christoffel C,
+    4 x 4 solve) to rounding, also for other parameters and in a horizontal plane."""
+    from repro.models.base import MechanicalModel
+
+    rng = np.random.default_rng(11)
+    other = dataclasses.replace(model, m2=1.3, lc2=0.2, J=(0.05, 0.03), B=(0.0, 2.0), K=(40.0, 900.0), g=0.0)
+    for mdl in (model, other):
+        for _ in range(200):
+            q, qd = random_state(rng)
+            u = rng.uniform(-20.0, 20.0, size=2)
+            general = MechanicalModel.accelerations(mdl, q, qd, u)
+            assert_allclose(mdl.accelerations(q, qd, u), general, rtol=1e-12, atol=1e-12 * np.max(np.abs(general)))
