@@ -55,7 +55,8 @@ from scipy.linalg import solve_continuous_lyapunov
 from repro.analysis.fourier import FourierBasis, _check_n_terms, _check_period, fourier_basis_derivative
 from repro.controllers.base import ContinuousLaw, ControlOutput
 from repro.controllers.known_robot import (diag_gain, joint_desired_state, joint_reference,
-                                           joint_reference_rates, matching_matrices, positive)
+                                           joint_reference_rates, joint_reference_scalars, matching_matrices,
+                                           positive)
 
 _NAMES = ("D", "C", "g", "h")
 
@@ -77,6 +78,10 @@ class _ScalarGains:
     c_rate: float  # 2 zeta_r / omega_r (K_r^-1 B_r)
     omega_r2: float  # omega_r^2 (K_r, J_r = I)
     w_f: float  # differentiator bandwidth
+    n_terms: int
+    n_z: int
+    full: bool  # reference_model == "full"
+    differentiator: bool  # the full model with derivative_source == "differentiator"
 
 
 @dataclass(frozen=True)
@@ -194,7 +199,9 @@ class FATAdaptive(ContinuousLaw):
         object.__setattr__(self, "_scalar", _ScalarGains(
             lam=(float(self._lam[0, 0]), float(self._lam[1, 1])), kd=(float(self._kd[0, 0]), float(self._kd[1, 1])),
             K=(float(m.K[0]), float(m.K[1])), L=L, neg_gamma=-rows[:, None], sigma=float(self.sigma),
-            c_rate=2.0 * zt / w, omega_r2=w**2, w_f=float(self.differentiator_bandwidth)))
+            c_rate=2.0 * zt / w, omega_r2=w**2, w_f=float(self.differentiator_bandwidth),
+            n_terms=int(self.n_terms), n_z=self.n_z, full=self.reference_model == "full",
+            differentiator=self._uses_differentiator))
 
     # --- state layout --------------------------------------------------------------------------
     @property
@@ -413,7 +420,7 @@ class FATAdaptive(ContinuousLaw):
         ``_differentiator_rate`` and the rates of ``_tau_d_rates``, equal to rounding
         (tests/controllers/test_fat.py)."""
         g = self._scalar
-        b = int(self.n_terms)
+        b = g.n_terms
         z = np.asarray(z, dtype=float)
         q1, q2, th1, th2 = np.asarray(q, dtype=float).tolist()
         w1, w2, om1, om2 = np.asarray(qd, dtype=float).tolist()
@@ -421,8 +428,7 @@ class FATAdaptive(ContinuousLaw):
         Wm = z[4:4 + 12 * b].reshape(12, b)  # rows D11, D12, D21, D22, C11, .., C22, g1, g2, h1, h2
         est = (Wm @ zz).tolist()  # (20)
         D11, D12, D21, D22, C11, C12, C21, C22, g1, g2, h1, h2 = est
-        (r1, r2), (rv1, rv2), (ra1, ra2) = (a.tolist() for a in
-                                            joint_reference(self.model, self.trajectory, t, self.elbow))
+        r1, r2, rv1, rv2, ra1, ra2 = joint_reference_scalars(self.model, self.trajectory, t, self.elbow)
         l1, l2 = g.lam
         e1, e2, f1, f2 = q1 - r1, q2 - r2, w1 - rv1, w2 - rv2  # e, e'
         s1, s2 = f1 + l1 * e1, f2 + l2 * e2
@@ -436,27 +442,27 @@ class FATAdaptive(ContinuousLaw):
         coef = [s1 * a1, s1 * a2, s2 * a1, s2 * a2, s1 * v1, s1 * v2, s2 * v1, s2 * v2, s1, s2]
         tdd1, tdd2 = td1, td2
         n_w = 4 + 12 * b
-        if self._uses_differentiator:
+        if g.differentiator:
             y01, y02, y11, y12, y21, y22 = z[n_w:n_w + 6].tolist()
             wf = g.w_f
             d1, d2 = td1 - y01, td2 - y02
             dy = [wf * (y11 + 3.0 * d1), wf * (y12 + 3.0 * d2), wf * (y21 + 3.0 * d1), wf * (y22 + 3.0 * d2),
                   wf * d1, wf * d2]
             rate1, rate2, acc1, acc2 = wf * y11, wf * y12, wf * wf * y21, wf * wf * y22  # tau_d', tau_d''
-        elif self.reference_model == "full":
+        elif g.full:
             rate1, rate2, acc1, acc2 = self._estimated_rates_scalar(
                 t, Wm, zz, est, coef, (w1, w2), x_p, (f1, f2), (s1, s2, v1, v2, a1, a2), (ra1, ra2))
-        if self.reference_model == "full":  # tau_dd = tau_d + K_r^-1 (B_r tau_d' + J_r tau_d''), J_r = I
+        if g.full:  # tau_dd = tau_d + K_r^-1 (B_r tau_d' + J_r tau_d''), J_r = I
             tdd1 = td1 + g.c_rate * rate1 + acc1 / g.omega_r2
             tdd2 = td2 + g.c_rate * rate2 + acc2 / g.omega_r2
         Y = g.L @ np.array(x_p + z[:4].tolist() + [tdd1, tdd2, h1, h2])  # u (16), b (19), x_m' (9)
-        z_dot = np.empty(self.n_z)
+        z_dot = np.empty(g.n_z)
         z_dot[:4] = Y[4:]
         dW = z_dot[4:n_w].reshape(12, b)  # (25): -gamma (coefficient z + sigma w), written into z_dot
         np.multiply(np.array(coef + Y[2:4].tolist())[:, None], zz, out=dW)
         dW += g.sigma * Wm
         dW *= g.neg_gamma
-        if self._uses_differentiator:
+        if g.differentiator:
             z_dot[n_w:] = dy
         return ControlOutput(Y[:2], z_dot)
 

@@ -68,16 +68,24 @@ def positive(name: str, value: Any, allow_zero: bool = False) -> float:
 
 def joint_reference(model: Any, trajectory: Any, t: float, elbow: int = 1
                     ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-    """(q_d, q_d', q_d'') of the links from the end-point trajectory (pos, vel, acc) at t.
+    """(q_d, q_d', q_d'') of the links from the end-point trajectory (pos, vel, acc) at t
+    (``joint_reference_scalars`` as arrays)."""
+    q1, q2, w1, w2, a1, a2 = joint_reference_scalars(model, trajectory, t, elbow)
+    return np.array([q1, q2]), np.array([w1, w2]), np.array([a1, a2])
+
+
+def joint_reference_scalars(model: Any, trajectory: Any, t: float, elbow: int = 1
+                            ) -> tuple[float, float, float, float, float, float]:
+    """(q_d1, q_d2, q_d1', q_d2', q_d1'', q_d2'') of the links from the end-point trajectory at t.
 
     In scalars for the 2-link arm (a per-evaluation route of the controllers): ``q_d`` by the closed-form
     inverse kinematics of ``model.inverse_kinematics`` (the same branch, wrap and reach check),
     ``q_d' = J^-1 x_d'`` and ``q_d'' = J^-1 (x_d'' - J' q_d')`` by Cramer's rule with the end-point Jacobian
     ``J = [[-l1 s1 - l2 s12, -l2 s12], [l1 c1 + l2 c12, l2 c12]]`` (``model.jacobian``)."""
     pos, vel, acc = trajectory(t)
-    x, y = float(pos[0]), float(pos[1])
-    vx, vy = float(vel[0]), float(vel[1])
-    ax, ay = float(acc[0]), float(acc[1])
+    x, y = np.asarray(pos, dtype=float).tolist()
+    vx, vy = np.asarray(vel, dtype=float).tolist()
+    ax, ay = np.asarray(acc, dtype=float).tolist()
     if elbow not in (1, -1):
         raise ValueError(f"elbow must be +1 or -1, got {elbow!r}")
     l1, l2 = float(model.l1), float(model.l2)
@@ -98,8 +106,7 @@ def joint_reference(model: Any, trajectory: Any, t: float, elbow: int = 1
     # J' q_d' (the velocity-product term of the end-point acceleration)
     rx = ax + l1 * c1 * wa * wa + l2 * c12 * wb * wb
     ry = ay + l1 * s1 * wa * wa + l2 * s12 * wb * wb
-    return (np.array([q1, q2]), np.array([w1, w2]),
-            np.array([(j22 * rx - j12 * ry) / det, (j11 * ry - j21 * rx) / det]))
+    return q1, q2, w1, w2, (j22 * rx - j12 * ry) / det, (j11 * ry - j21 * rx) / det
 
 
 def joint_reference_rates(model: Any, trajectory: Any, t: float, elbow: int = 1, dt: float = 1.0e-3,
