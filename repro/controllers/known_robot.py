@@ -173,6 +173,8 @@ class KnownRobot(ContinuousLaw):
     _lam: np.ndarray = field(init=False, repr=False)
     _kd: np.ndarray = field(init=False, repr=False)
     _mm: dict = field(init=False, repr=False)
+    _L: np.ndarray = field(init=False, repr=False)  # (6, 12), see evaluate
+    _scalar_gains: tuple = field(init=False, repr=False)  # diagonals of Lambda, K_d and the model's K, J, B
 
     n_z = 4  # tau_r, tau_r'
 
@@ -186,6 +188,14 @@ class KnownRobot(ContinuousLaw):
         m = self.model
         object.__setattr__(self, "_mm", matching_matrices(
             np.diag(m.J), np.diag(m.B), np.diag(m.K), np.eye(2), 2.0 * zt * w * np.eye(2), w * w * np.eye(2)))
+        mm = self._mm
+        L = np.zeros((6, 12))
+        L[:2, :4], L[:2, 8:10], L[:2, 10:] = mm["Theta"], mm["Psi"], np.eye(2)
+        L[2:, 4:8], L[2:, 8:10] = mm["A_m"], mm["B_m"]
+        object.__setattr__(self, "_L", L)
+        object.__setattr__(self, "_scalar_gains", (
+            tuple(np.diag(self._lam).tolist()), tuple(np.diag(self._kd).tolist()),
+            *(tuple(float(v) for v in getattr(m, nm)) for nm in ("K", "J", "B"))))
 
     # --- shared pieces -------------------------------------------------------------------------
     def errors(self, t: float, q: np.ndarray, qd: np.ndarray) -> dict[str, np.ndarray]:
@@ -235,9 +245,33 @@ class KnownRobot(ContinuousLaw):
         return {"u": u, "z_dot": z_dot, "tau_d": tau_d, "tau": tau}
 
     def evaluate(self, t: float, q: np.ndarray, qd: np.ndarray, z: np.ndarray) -> ControlOutput:
-        """Control (10) and the reference-model derivative (9)."""
-        out = self._solve(t, np.asarray(q, float), np.asarray(qd, float), np.asarray(z, float))
-        return ControlOutput(out["u"], out["z_dot"])
+        """Control (10) and the reference-model derivative (9), in scalars for the two links: the same
+        equations as ``_solve`` (the general route, used by ``signals``), equal to rounding
+        (tests/controllers/test_known_robot.py). ``[u, x_m'] = L [x_p, x_m, tau_d, h]`` with
+        ``L = [[Theta, 0, Psi, I], [0, A_m, B_m, 0]]``."""
+        q1, q2, th1, th2 = np.asarray(q, dtype=float).tolist()
+        w1, w2, om1, om2 = np.asarray(qd, dtype=float).tolist()
+        m = self.model
+        (D11, D12), (D21, D22) = m.link_mass_matrix(q2).tolist()
+        (C11, C12), (C21, C22) = m.link_coriolis((q1, q2), (w1, w2)).tolist()
+        g1, g2 = m.gravity((q1, q2)).tolist()
+        r1, r2, rv1, rv2, ra1, ra2 = joint_reference_scalars(m, self.trajectory, t, self.elbow)
+        (l1, l2), (k1, k2), (K1, K2), (J1, J2), (B1, B2) = self._scalar_gains
+        e1, e2, f1, f2 = q1 - r1, q2 - r2, w1 - rv1, w2 - rv2  # e, e'
+        s1, s2 = f1 + l1 * e1, f2 + l2 * e2
+        v1, v2 = rv1 - l1 * e1, rv2 - l2 * e2
+        a1, a2 = ra1 - l1 * f1, ra2 - l2 * f2  # v'
+        td1 = g1 + (D11 * a1 + D12 * a2) + (C11 * v1 + C12 * v2) - k1 * s1  # (6)
+        td2 = g2 + (D21 * a1 + D22 * a2) + (C21 * v1 + C22 * v2) - k2 * s2
+        tau1, tau2 = K1 * (th1 - q1), K2 * (th2 - q2)
+        p1 = tau1 - (C11 * w1 + C12 * w2) - g1  # q'' = D^-1 (tau - C q' - g), h = J q'' + B q'
+        p2 = tau2 - (C21 * w1 + C22 * w2) - g2
+        det = D11 * D22 - D12 * D21
+        h1 = J1 * ((D22 * p1 - D12 * p2) / det) + B1 * w1
+        h2 = J2 * ((D11 * p2 - D21 * p1) / det) + B2 * w2
+        x_m = np.asarray(z, dtype=float)[:4].tolist()
+        Y = self._L @ np.array([tau1, tau2, K1 * (om1 - w1), K2 * (om2 - w2)] + x_m + [td1, td2, h1, h2])
+        return ControlOutput(Y[:2], Y[2:])
 
     def signals(self, t: float, q: np.ndarray, qd: np.ndarray, z: np.ndarray) -> dict[str, float]:
         """Desired link angles, s, tau_d, tau_r, and every element of D, C, g, h: the values the controller

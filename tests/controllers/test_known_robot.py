@@ -55,6 +55,20 @@ def test_joint_reference_out_of_reach_and_bad_elbow():
         joint_reference(MODEL, CIRCLE, 0.0, elbow=0)
 
 
+def test_scalar_evaluate_equals_the_general_route():
+    """evaluate (scalars, the simulation's call) gives _solve's u (10) and z' (9) to rounding."""
+    rng = np.random.default_rng(8)
+    for ctrl in (KnownRobot(MODEL, CIRCLE), KnownRobot(MODEL, CIRCLE, Lambda=(5.0, 2.0), K_d=(0.1, 3.0), omega_r=90.0)):
+        for _ in range(100):
+            t = rng.uniform(0.0, 10.0)
+            links = np.array([0.3, 1.2]) + 0.3 * rng.standard_normal(2)
+            q = np.concatenate([links, links + 0.05 * rng.standard_normal(2)])
+            qd, z = rng.standard_normal(4), rng.standard_normal(4)
+            out, general = ctrl.evaluate(t, q, qd, z), ctrl._solve(t, q, qd, z)
+            for got, want in ((out.u, general["u"]), (out.z_dot, general["z_dot"])):
+                np.testing.assert_allclose(got, want, rtol=1e-11, atol=1e-12 * np.max(np.abs(want)))
+
+
 def test_model_matching():
     mm = matching_matrices(np.diag([0.02, 0.01]), np.diag([5.0, 4.0]), np.diag([100.0, 100.0]),
                            np.eye(2), 3.0 * np.eye(2), 4.0 * np.eye(2))
