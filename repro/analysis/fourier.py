@@ -137,6 +137,19 @@ class FourierBasis:
         z[2::2] = scale * np.sin(phase)
         return z
 
+    def derivatives(self, z: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """(z', z'') from z = z(t) (``fourier_basis_derivative`` of orders 1, 2, to rounding): with
+        ``w_k = 2 pi k/T``, ``(cos, sin)' = w_k (-sin, cos)`` and ``z'' = -w_k^2 z`` (harmonic k), 0 for the
+        constant term."""
+        w = self._consts[1] * self._k
+        z1, z2 = np.zeros(self.n_terms), np.zeros(self.n_terms)
+        z1[1::2] = -w * z[2::2]
+        z1[2::2] = w * z[1::2]
+        w2 = w * w
+        z2[1::2] = -w2 * z[1::2]
+        z2[2::2] = -w2 * z[2::2]
+        return z1, z2
+
 
 def fourier_coefficients(f: Callable[[np.ndarray], ArrayLike], n_terms: int, period: float,
                          samples: int = 4096, t0: float = 0.0) -> np.ndarray:

@@ -55,8 +55,8 @@ from scipy.linalg import solve_continuous_lyapunov
 from repro.analysis.fourier import FourierBasis, _check_n_terms, _check_period, fourier_basis_derivative
 from repro.controllers.base import ContinuousLaw, ControlOutput
 from repro.controllers.known_robot import (diag_gain, joint_desired_state, joint_reference,
-                                           joint_reference_rates, joint_reference_scalars, matching_matrices,
-                                           positive)
+                                           joint_reference_rates, joint_reference_rates_scalars,
+                                           joint_reference_scalars, matching_matrices, positive)
 
 _NAMES = ("D", "C", "g", "h")
 
@@ -482,8 +482,8 @@ class FATAdaptive(ContinuousLaw):
         q'' and q''' from eq. (3) with D^, C^, g^ (``_link_accel_jerk``) by Cramer's rule; ``ed`` = e',
         ``sva`` = (s, v, v'), ``acc_d`` = q_d''."""
         g = self._scalar
-        b, T, sg = int(self.n_terms), float(self.period), g.sigma
-        z1, z2 = fourier_basis_derivative(t, b, T, 1), fourier_basis_derivative(t, b, T, 2)
+        sg = g.sigma
+        z1, z2 = self._basis.derivatives(zz)
         W10 = Wm[:10]
         E1w, E2w = (W10 @ z1).tolist(), (W10 @ z2).tolist()
         n00, n01 = float(zz @ zz), float(zz @ z1)
@@ -503,8 +503,8 @@ class FATAdaptive(ContinuousLaw):
         p1 = taud1 - (dD11 * qdd1 + dD12 * qdd2) - (dC11 * w1 + dC12 * w2) - (C11 * qdd1 + C12 * qdd2) - dg1
         p2 = taud2 - (dD21 * qdd1 + dD22 * qdd2) - (dC21 * w1 + dC22 * w2) - (C21 * qdd1 + C22 * qdd2) - dg2
         qddd1, qddd2 = (D22 * p1 - D12 * p2) / det, (D11 * p2 - D21 * p1) / det
-        (j1, j2), (k1, k2) = (a.tolist() for a in joint_reference_rates(
-            self.model, self.trajectory, t, self.elbow, acc=np.array(acc_d)))  # q_d''', q_d''''
+        j1, j2, k1, k2 = joint_reference_rates_scalars(self.model, self.trajectory, t, self.elbow,
+                                                       acc=acc_d)  # q_d''', q_d''''
         l1, l2 = g.lam
         f1, f2 = ed
         s1, s2, v1, v2, a1, a2 = sva

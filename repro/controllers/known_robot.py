@@ -115,12 +115,23 @@ def joint_reference_rates(model: Any, trajectory: Any, t: float, elbow: int = 1,
     ``dt`` [s] (truncation error O(dt^2), about 1e-7 relative for the 10 s circle of fat2010). ``acc``:
     q_d''(t) if the caller has it already.
 
-    Used only by the tau_d derivative terms of the full reference model (7) of fat2010.
+    Used only by the tau_d derivative terms of the full reference model (7) of fat2010
+    (``joint_reference_rates_scalars`` as arrays).
     """
-    a_m = joint_reference(model, trajectory, t - dt, elbow)[2]
-    a_0 = joint_reference(model, trajectory, t, elbow)[2] if acc is None else np.asarray(acc, dtype=float)
-    a_p = joint_reference(model, trajectory, t + dt, elbow)[2]
-    return (a_p - a_m) / (2.0 * dt), (a_p - 2.0 * a_0 + a_m) / dt**2
+    a0 = None if acc is None else tuple(np.asarray(acc, dtype=float).tolist())
+    j1, j2, k1, k2 = joint_reference_rates_scalars(model, trajectory, t, elbow, dt, a0)
+    return np.array([j1, j2]), np.array([k1, k2])
+
+
+def joint_reference_rates_scalars(model: Any, trajectory: Any, t: float, elbow: int = 1, dt: float = 1.0e-3,
+                                  acc: tuple[float, float] | None = None) -> tuple[float, float, float, float]:
+    """(q_d1''', q_d2''', q_d1'''', q_d2'''') of ``joint_reference_rates`` in scalars."""
+    am1, am2 = joint_reference_scalars(model, trajectory, t - dt, elbow)[4:]
+    a01, a02 = joint_reference_scalars(model, trajectory, t, elbow)[4:] if acc is None else acc
+    ap1, ap2 = joint_reference_scalars(model, trajectory, t + dt, elbow)[4:]
+    h2 = dt**2
+    return ((ap1 - am1) / (2.0 * dt), (ap2 - am2) / (2.0 * dt),
+            (ap1 - 2.0 * a01 + am1) / h2, (ap2 - 2.0 * a02 + am2) / h2)
 
 
 def matching_matrices(J: np.ndarray, B: np.ndarray, K: np.ndarray, J_r: np.ndarray, B_r: np.ndarray,

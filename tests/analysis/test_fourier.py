@@ -170,3 +170,14 @@ def test_fourier_basis_object_is_fourier_basis_bit_for_bit(n_terms: int, period:
 def test_fourier_basis_object_names_the_key(n_terms: int, period: float, key: str) -> None:
     with pytest.raises(ValueError, match=key):
         FourierBasis(n_terms, period)
+
+
+def test_fourier_basis_derivatives_from_z_equal_the_phase_shift_route() -> None:
+    """FourierBasis.derivatives (w_k (-sin, cos) and -w_k^2 z from z itself) equals fourier_basis_derivative
+    (the phase advanced by pi/2 per order) to rounding."""
+    basis = FourierBasis(41, 100.0)
+    for t in np.random.default_rng(6).uniform(-20.0, 200.0, 100):
+        z1, z2 = basis.derivatives(basis(t))
+        for order, got in ((1, z1), (2, z2)):
+            want = fourier_basis_derivative(t, 41, 100.0, order)
+            assert_allclose(got, want, rtol=0, atol=1e-13 * np.max(np.abs(want)))
