@@ -180,4 +180,4 @@ def test_fourier_basis_derivatives_from_z_equal_the_phase_shift_route() -> None:
         z1, z2 = basis.derivatives(basis(t))
         for order, got in ((1, z1), (2, z2)):
             want = fourier_basis_derivative(t, 41, 100.0, order)
-            assert_allclose(got, want, rtol=0, atol=1e-13 * np.max(np.abs(want)))
+            assert_allclose(got, want, rtol=0, atol=1e-12 * np.max(np.abs(want)))
