@@ -140,12 +140,14 @@ def main() -> None:
         lines.append(f"| {name} | {r['general_us']:.1f} | {r['scalar_us']:.1f} | {r['speedup']:.1f} |")
     lines += ["", "Closed loop, 10 s simulated (RK45, rtol 1e-6, atol 1e-9, no hold):", "",
               "| run | general wall [s] | scalar wall [s] | general CPU [s] | scalar CPU [s] | CPU speed-up "
-              "| scalar wall / simulated s | evaluations (general / scalar) | max abs state difference / max abs state |",
+              "| scalar wall / simulated s | evaluations (general / scalar) "
+              "| max abs state difference / max abs state |",
               "|---|---|---|---|---|---|---|---|---|"]
     for name, r in runs.items():
         lines.append(f"| {name} | {r['general_s']:.2f} | {r['scalar_s']:.2f} | {r['general_cpu_s']:.2f} "
                      f"| {r['scalar_cpu_s']:.2f} | {r['speedup_cpu']:.1f} | {r['scalar_wall_per_sim_s']:.3f} "
-                     f"| {r['evaluations_general']} / {r['evaluations_scalar']} | {r['max_rel_state_difference']:.1e} |")
+                     f"| {r['evaluations_general']} / {r['evaluations_scalar']} "
+                     f"| {r['max_rel_state_difference']:.1e} |")
     args.out.write_text("\n".join(lines) + "\n")
     args.out.with_suffix(".json").write_text(json.dumps(
         {"date": stamp, "machine": platform.machine(), "python": platform.python_version(),
