@@ -32,6 +32,7 @@ branch ``q2 > 0``, the branch of the initial configuration of sec. 3).
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass, field
 from typing import Any
 
@@ -67,18 +68,45 @@ def positive(name: str, value: Any, allow_zero: bool = False) -> float:
 
 def joint_reference(model: Any, trajectory: Any, t: float, elbow: int = 1
                     ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-    """(q_d, q_d', q_d'') of the links from the end-point trajectory (pos, vel, acc) at t."""
+    """(q_d, q_d', q_d'') of the links from the end-point trajectory (pos, vel, acc) at t
+    (``joint_reference_scalars`` as arrays)."""
+    q1, q2, w1, w2, a1, a2 = joint_reference_scalars(model, trajectory, t, elbow)
+    return np.array([q1, q2]), np.array([w1, w2]), np.array([a1, a2])
+
+
+def joint_reference_scalars(model: Any, trajectory: Any, t: float, elbow: int = 1
+                            ) -> tuple[float, float, float, float, float, float]:
+    """(q_d1, q_d2, q_d1', q_d2', q_d1'', q_d2'') of the links from the end-point trajectory at t.
+
+    In scalars for the 2-link arm (a per-evaluation route of the controllers): ``q_d`` by the closed-form
+    inverse kinematics of ``model.inverse_kinematics`` (the same branch, wrap and reach check),
+    ``q_d' = J^-1 x_d'`` and ``q_d'' = J^-1 (x_d'' - J' q_d')`` by Cramer's rule with the end-point Jacobian
+    ``J = [[-l1 s1 - l2 s12, -l2 s12], [l1 c1 + l2 c12, l2 c12]]`` (``model.jacobian``)."""
     pos, vel, acc = trajectory(t)
-    qd = model.inverse_kinematics(float(pos[0]), float(pos[1]), elbow=elbow)
-    Jac = model.jacobian(qd)
-    qd_dot = np.linalg.solve(Jac, vel)
-    a, b = qd[0], qd[0] + qd[1]
-    wa, wb = qd_dot[0], qd_dot[0] + qd_dot[1]
+    x, y = np.asarray(pos, dtype=float).tolist()
+    vx, vy = np.asarray(vel, dtype=float).tolist()
+    ax, ay = np.asarray(acc, dtype=float).tolist()
+    if elbow not in (1, -1):
+        raise ValueError(f"elbow must be +1 or -1, got {elbow!r}")
+    l1, l2 = float(model.l1), float(model.l2)
+    r2 = x * x + y * y
+    c2 = (r2 - l1 * l1 - l2 * l2) / (2.0 * l1 * l2)
+    if not math.isfinite(c2) or abs(c2) > 1.0 + 1e-12:
+        raise ValueError(f"end point ({x}, {y}) is out of reach (|r| = {math.sqrt(r2):.6g} m, "
+                         f"reach [{abs(l1 - l2):.6g}, {l1 + l2:.6g}] m)")
+    q2 = elbow * math.acos(min(1.0, max(-1.0, c2)))
+    q1 = math.atan2(y, x) - math.atan2(l2 * math.sin(q2), l1 + l2 * math.cos(q2))
+    q1 = (q1 + math.pi) % (2.0 * math.pi) - math.pi
+    b = q1 + q2
+    s1, c1, s12, c12 = math.sin(q1), math.cos(q1), math.sin(b), math.cos(b)
+    j11, j12, j21, j22 = -l1 * s1 - l2 * s12, -l2 * s12, l1 * c1 + l2 * c12, l2 * c12
+    det = j11 * j22 - j12 * j21
+    w1, w2 = (j22 * vx - j12 * vy) / det, (j11 * vy - j21 * vx) / det
+    wa, wb = w1, w1 + w2
     # J' q_d' (the velocity-product term of the end-point acceleration)
-    jdot_qd = np.array([-model.l1 * np.cos(a) * wa**2 - model.l2 * np.cos(b) * wb**2,
-                        -model.l1 * np.sin(a) * wa**2 - model.l2 * np.sin(b) * wb**2])
-    qd_ddot = np.linalg.solve(Jac, acc - jdot_qd)
-    return qd, qd_dot, qd_ddot
+    rx = ax + l1 * c1 * wa * wa + l2 * c12 * wb * wb
+    ry = ay + l1 * s1 * wa * wa + l2 * s12 * wb * wb
+    return q1, q2, w1, w2, (j22 * rx - j12 * ry) / det, (j11 * ry - j21 * rx) / det
 
 
 def joint_reference_rates(model: Any, trajectory: Any, t: float, elbow: int = 1, dt: float = 1.0e-3,
@@ -87,12 +115,23 @@ def joint_reference_rates(model: Any, trajectory: Any, t: float, elbow: int = 1,
     ``dt`` [s] (truncation error O(dt^2), about 1e-7 relative for the 10 s circle of fat2010). ``acc``:
     q_d''(t) if the caller has it already.
 
-    Used only by the tau_d derivative terms of the full reference model (7) of fat2010.
+    Used only by the tau_d derivative terms of the full reference model (7) of fat2010
+    (``joint_reference_rates_scalars`` as arrays).
     """
-    a_m = joint_reference(model, trajectory, t - dt, elbow)[2]
-    a_0 = joint_reference(model, trajectory, t, elbow)[2] if acc is None else np.asarray(acc, dtype=float)
-    a_p = joint_reference(model, trajectory, t + dt, elbow)[2]
-    return (a_p - a_m) / (2.0 * dt), (a_p - 2.0 * a_0 + a_m) / dt**2
+    a0 = None if acc is None else tuple(np.asarray(acc, dtype=float).tolist())
+    j1, j2, k1, k2 = joint_reference_rates_scalars(model, trajectory, t, elbow, dt, a0)
+    return np.array([j1, j2]), np.array([k1, k2])
+
+
+def joint_reference_rates_scalars(model: Any, trajectory: Any, t: float, elbow: int = 1, dt: float = 1.0e-3,
+                                  acc: tuple[float, float] | None = None) -> tuple[float, float, float, float]:
+    """(q_d1''', q_d2''', q_d1'''', q_d2'''') of ``joint_reference_rates`` in scalars."""
+    am1, am2 = joint_reference_scalars(model, trajectory, t - dt, elbow)[4:]
+    a01, a02 = joint_reference_scalars(model, trajectory, t, elbow)[4:] if acc is None else acc
+    ap1, ap2 = joint_reference_scalars(model, trajectory, t + dt, elbow)[4:]
+    h2 = dt**2
+    return ((ap1 - am1) / (2.0 * dt), (ap2 - am2) / (2.0 * dt),
+            (ap1 - 2.0 * a01 + am1) / h2, (ap2 - 2.0 * a02 + am2) / h2)
 
 
 def matching_matrices(J: np.ndarray, B: np.ndarray, K: np.ndarray, J_r: np.ndarray, B_r: np.ndarray,
@@ -145,6 +184,8 @@ class KnownRobot(ContinuousLaw):
     _lam: np.ndarray = field(init=False, repr=False)
     _kd: np.ndarray = field(init=False, repr=False)
     _mm: dict = field(init=False, repr=False)
+    _L: np.ndarray = field(init=False, repr=False)  # (6, 12), see evaluate
+    _scalar_gains: tuple = field(init=False, repr=False)  # diagonals of Lambda, K_d and the model's K, J, B
 
     n_z = 4  # tau_r, tau_r'
 
@@ -158,6 +199,14 @@ class KnownRobot(ContinuousLaw):
         m = self.model
         object.__setattr__(self, "_mm", matching_matrices(
             np.diag(m.J), np.diag(m.B), np.diag(m.K), np.eye(2), 2.0 * zt * w * np.eye(2), w * w * np.eye(2)))
+        mm = self._mm
+        L = np.zeros((6, 12))
+        L[:2, :4], L[:2, 8:10], L[:2, 10:] = mm["Theta"], mm["Psi"], np.eye(2)
+        L[2:, 4:8], L[2:, 8:10] = mm["A_m"], mm["B_m"]
+        object.__setattr__(self, "_L", L)
+        object.__setattr__(self, "_scalar_gains", (
+            tuple(np.diag(self._lam).tolist()), tuple(np.diag(self._kd).tolist()),
+            *(tuple(float(v) for v in getattr(m, nm)) for nm in ("K", "J", "B"))))
 
     # --- shared pieces -------------------------------------------------------------------------
     def errors(self, t: float, q: np.ndarray, qd: np.ndarray) -> dict[str, np.ndarray]:
@@ -207,9 +256,33 @@ class KnownRobot(ContinuousLaw):
         return {"u": u, "z_dot": z_dot, "tau_d": tau_d, "tau": tau}
 
     def evaluate(self, t: float, q: np.ndarray, qd: np.ndarray, z: np.ndarray) -> ControlOutput:
-        """Control (10) and the reference-model derivative (9)."""
-        out = self._solve(t, np.asarray(q, float), np.asarray(qd, float), np.asarray(z, float))
-        return ControlOutput(out["u"], out["z_dot"])
+        """Control (10) and the reference-model derivative (9), in scalars for the two links: the same
+        equations as ``_solve`` (the general route, used by ``signals``), equal to rounding
+        (tests/controllers/test_known_robot.py). ``[u, x_m'] = L [x_p, x_m, tau_d, h]`` with
+        ``L = [[Theta, 0, Psi, I], [0, A_m, B_m, 0]]``."""
+        q1, q2, th1, th2 = np.asarray(q, dtype=float).tolist()
+        w1, w2, om1, om2 = np.asarray(qd, dtype=float).tolist()
+        m = self.model
+        (D11, D12), (D21, D22) = m.link_mass_matrix(q2).tolist()
+        (C11, C12), (C21, C22) = m.link_coriolis((q1, q2), (w1, w2)).tolist()
+        g1, g2 = m.gravity((q1, q2)).tolist()
+        r1, r2, rv1, rv2, ra1, ra2 = joint_reference_scalars(m, self.trajectory, t, self.elbow)
+        (l1, l2), (k1, k2), (K1, K2), (J1, J2), (B1, B2) = self._scalar_gains
+        e1, e2, f1, f2 = q1 - r1, q2 - r2, w1 - rv1, w2 - rv2  # e, e'
+        s1, s2 = f1 + l1 * e1, f2 + l2 * e2
+        v1, v2 = rv1 - l1 * e1, rv2 - l2 * e2
+        a1, a2 = ra1 - l1 * f1, ra2 - l2 * f2  # v'
+        td1 = g1 + (D11 * a1 + D12 * a2) + (C11 * v1 + C12 * v2) - k1 * s1  # (6)
+        td2 = g2 + (D21 * a1 + D22 * a2) + (C21 * v1 + C22 * v2) - k2 * s2
+        tau1, tau2 = K1 * (th1 - q1), K2 * (th2 - q2)
+        p1 = tau1 - (C11 * w1 + C12 * w2) - g1  # q'' = D^-1 (tau - C q' - g), h = J q'' + B q'
+        p2 = tau2 - (C21 * w1 + C22 * w2) - g2
+        det = D11 * D22 - D12 * D21
+        h1 = J1 * ((D22 * p1 - D12 * p2) / det) + B1 * w1
+        h2 = J2 * ((D11 * p2 - D21 * p1) / det) + B2 * w2
+        x_m = np.asarray(z, dtype=float)[:4].tolist()
+        Y = self._L @ np.array([tau1, tau2, K1 * (om1 - w1), K2 * (om2 - w2)] + x_m + [td1, td2, h1, h2])
+        return ControlOutput(Y[:2], Y[2:])
 
     def signals(self, t: float, q: np.ndarray, qd: np.ndarray, z: np.ndarray) -> dict[str, float]:
         """Desired link angles, s, tau_d, tau_r, and every element of D, C, g, h: the values the controller
