@@ -151,38 +151,49 @@ class TwoFlexibleLink(MechanicalModel):
         Mrot = self.J_h[0] * np.outer(g1, g1) + self.J_h[1] * np.outer(g2, g2) + self.J_p * np.outer(gp, gp)
         return W1, W2, Mrot
 
-    @last_call
-    def _frames(self, q: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
-        """Z1, Z2 (6 x 4 each, rows [A; B; C] in the link frames) and dZ1, dZ2 (4 x 6 x 4, d/dq_k), kept for
-        the last q (M and dM/dq share them)."""
+    def _frame_parts(self, q: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+        """Z1, Z2 (..., 6, 4: rows [A; B; C] in the link frames) and dZ1, dZ2 (..., 4, 6, 4: d/dq_k) at the
+        configurations q (..., 4); every entry is an elementwise expression of q, so one configuration
+        gives the same numbers alone or in a stack."""
         md1 = self.modes[0]
         L1, phi1, dphi1 = self.L[0], md1.phi_L, md1.dphi_L
-        qf1, qf2 = q[2], q[3]
-        Z1 = np.zeros((6, 4))
-        Z1[3, 0] = 1.0  # B1 row 2: x q_r1'
-        Z1[4, 0] = -qf1  # C1 row 1: -phi q_f1 q_r1'
-        Z1[5, 2] = 1.0  # C1 row 2: phi q_f1'
-        dZ1 = np.zeros((4, 6, 4))
-        dZ1[2, 4, 0] = -1.0
-        delta = q[1] + dphi1 * qf1
+        lead = q.shape[:-1]
+        qf1, qf2 = q[..., 2], q[..., 3]
+        Z1 = np.zeros(lead + (6, 4))
+        Z1[..., 3, 0] = 1.0  # B1 row 2: x q_r1'
+        Z1[..., 4, 0] = -qf1  # C1 row 1: -phi q_f1 q_r1'
+        Z1[..., 5, 2] = 1.0  # C1 row 2: phi q_f1'
+        dZ1 = np.zeros(lead + (4, 6, 4))
+        dZ1[..., 2, 4, 0] = -1.0
+        delta = q[..., 1] + dphi1 * qf1
         c, s = np.cos(delta), np.sin(delta)
         g = np.array([1.0, 1.0, dphi1, 0.0])
-        Z2 = np.zeros((6, 4))
-        Z2[0:2, 0] = [-c * phi1 * qf1 + s * L1, s * phi1 * qf1 + c * L1]  # u = R(-delta) [-phi1 qf1, L1]
-        Z2[0:2, 2] = [s * phi1, c * phi1]  # R(-delta) [0, phi1]
-        Z2[3, :] = g  # B2 row 2
-        Z2[4, :] = -qf2 * g  # C2 row 1
-        Z2[5, 3] = 1.0  # C2 row 2
-        dA_ddelta = np.zeros((2, 4))
-        dA_ddelta[:, 0] = [s * phi1 * qf1 + c * L1, c * phi1 * qf1 - s * L1]
-        dA_ddelta[:, 2] = [c * phi1, -s * phi1]
+        Z2 = np.zeros(lead + (6, 4))
+        Z2[..., 0, 0] = -c * phi1 * qf1 + s * L1  # u = R(-delta) [-phi1 qf1, L1]
+        Z2[..., 1, 0] = s * phi1 * qf1 + c * L1
+        Z2[..., 0, 2] = s * phi1  # R(-delta) [0, phi1]
+        Z2[..., 1, 2] = c * phi1
+        Z2[..., 3, :] = g  # B2 row 2
+        Z2[..., 4, :] = -qf2[..., None] * g  # C2 row 1
+        Z2[..., 5, 3] = 1.0  # C2 row 2
+        dA_ddelta = np.zeros(lead + (2, 4))
+        dA_ddelta[..., 0, 0] = s * phi1 * qf1 + c * L1
+        dA_ddelta[..., 1, 0] = c * phi1 * qf1 - s * L1
+        dA_ddelta[..., 0, 2] = c * phi1
+        dA_ddelta[..., 1, 2] = -s * phi1
         ddelta = np.array([0.0, 1.0, dphi1, 0.0])
-        dZ2 = np.zeros((4, 6, 4))
+        dZ2 = np.zeros(lead + (4, 6, 4))
         for k in range(4):
-            dZ2[k, 0:2, :] = ddelta[k] * dA_ddelta
-        dZ2[2, 0:2, 0] += [-c * phi1, s * phi1]  # explicit q_f1 in u
-        dZ2[3, 4, :] = -g
+            dZ2[..., k, 0:2, :] = ddelta[k] * dA_ddelta
+        dZ2[..., 2, 0, 0] += -c * phi1  # explicit q_f1 in u
+        dZ2[..., 2, 1, 0] += s * phi1
+        dZ2[..., 3, 4, :] = -g
         return Z1, Z2, dZ1, dZ2
+
+    @last_call
+    def _frames(self, q: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+        """``_frame_parts`` at one q, kept for the last q (M and dM/dq share them)."""
+        return self._frame_parts(q)
 
     @last_call
     def mass_matrix(self, q: np.ndarray) -> np.ndarray:
@@ -205,6 +216,26 @@ class TwoFlexibleLink(MechanicalModel):
     def coriolis_matrix(self, q: np.ndarray, qd: np.ndarray) -> np.ndarray:
         """C(q, q') from the Christoffel symbols of M (``MechanicalModel``), kept for the last (q, q')."""
         return super().coriolis_matrix(q, qd)
+
+    def mass_matrices(self, q: np.ndarray) -> np.ndarray:
+        """M(q) at a stack of configurations q (m, 4) -> (m, 4, 4) (the batched ``mass_matrix``: equal to it
+        to rounding, the products being taken on stacks)."""
+        G1, G2, Mrot = self._inertia
+        Z1, Z2, _, _ = self._frame_parts(np.asarray(q, dtype=float))
+        M = np.swapaxes(Z1, -1, -2) @ G1 @ Z1 + np.swapaxes(Z2, -1, -2) @ G2 @ Z2 + Mrot
+        return 0.5 * (M + np.swapaxes(M, -1, -2))
+
+    def coriolis_forces(self, q: np.ndarray, qd: np.ndarray) -> np.ndarray:
+        """C(q, q') q' at a stack of states (m, 4) -> (m, 4): with the Christoffel symbols of M,
+        [C q']_i = sum_jk (dM_k[i, j] - 1/2 dM_i[j, k]) q'_j q'_k (dM_k = dM/dq_k, symmetric)."""
+        G1, G2, _ = self._inertia
+        qd = np.asarray(qd, dtype=float)
+        Z1, Z2, dZ1, dZ2 = self._frame_parts(np.asarray(q, dtype=float))
+        T = (np.swapaxes(dZ1, -1, -2) @ (G1 @ Z1)[..., None, :, :]
+             + np.swapaxes(dZ2, -1, -2) @ (G2 @ Z2)[..., None, :, :])
+        dM = T + np.swapaxes(T, -1, -2)  # (m, 4, 4, 4): dM[:, k] = dM/dq_k
+        return (np.einsum("mkij,mj,mk->mi", dM, qd, qd)
+                - 0.5 * np.einsum("mijk,mj,mk->mi", dM, qd, qd))
 
     def stiffness_matrix(self) -> np.ndarray:
         """K = diag(0, 0, k_1, k_2) [N m / unit q_f^2]."""

@@ -200,16 +200,16 @@ def _floquet_point(model: TwoFlexibleLink, motion: Any, link: int, alpha: float)
     weight of prop. 1, and the linear internal dynamics are not defined there)."""
     dyn = periodic_internal_dynamics(model, motion, link, alpha)
     f, r = (2, 0) if link == 1 else (3, 1)
-    masses = [model.mass_matrix(q) for q in motion.q]
-    m_t = np.array([M[f, f] - alpha * model.beta[link - 1] * M[f, r] for M in masses])
+    masses = model.mass_matrices(motion.q)
+    m_t = masses[:, f, f] - alpha * model.beta[link - 1] * masses[:, f, r]
     if m_t.min() <= 0.0 <= m_t.max():
         return float("inf"), float("inf"), float("inf")
     frozen = dyn.frozen_max_re()
     try:
         largest = floquet_along(dyn).largest
-    except (RuntimeError, ValueError, np.linalg.LinAlgError):
-        # a linear flow started at the identity leaves the floating-point range within one segment
-        # (0.1 s) only by growing: just above the singular weight, where an exponent is of order 1e4 1/s
+    except (ValueError, np.linalg.LinAlgError):
+        # a step's transition matrix leaves the floating-point range only by growing: just above the
+        # singular weight, where an exponent is of order 1e4 1/s and more
         largest = float("inf")
     return largest, float(frozen.max()), float(np.mean(frozen[:-1]))
 

@@ -26,7 +26,7 @@ from dataclasses import dataclass, field
 import numpy as np
 from scipy.interpolate import CubicSpline
 
-from repro.analysis.floquet import floquet
+from repro.analysis.magnus import magnus_monodromy
 from repro.models.two_flexible_link import TwoFlexibleLink
 from repro.trajectories.virtual_space import QuasiStaticReference
 
@@ -61,31 +61,49 @@ def desired_joint_motion(reference: QuasiStaticReference, n: int) -> DesiredJoin
 
 
 def internal_acceleration(model: TwoFlexibleLink, link: int, alpha: float, q_d: np.ndarray, qd_d: np.ndarray,
-                          qdd_d: np.ndarray, x: np.ndarray) -> float:
-    """q_fi'' of the internal dynamics (25)/(34) of ``link`` at the flexible state ``x = (q_fi, q_fi')``,
-    with the output y_i and the other link on their desired motion (module docstring)."""
+                          qdd_d: np.ndarray, x: np.ndarray) -> np.ndarray:
+    """q_fi'' of the internal dynamics (25)/(34) of ``link`` at flexible states ``x = (q_fi, q_fi')`` (m, 2),
+    with the output y_i and the other link on their desired motion ``q_d, qd_d, qdd_d`` (m, 4) (module
+    docstring); all m states at once, (m,)."""
     f, r = _ROWS[link]
     a = alpha * float(model.beta[link - 1])
-    y, yd, ydd = (q_d[r] + a * q_d[f], qd_d[r] + a * qd_d[f], qdd_d[r] + a * qdd_d[f])
-    q, qd = np.array(q_d, dtype=float), np.array(qd_d, dtype=float)
-    q[f], qd[f] = x[0], x[1]
-    q[r], qd[r] = y - a * x[0], yd - a * x[1]
-    M = model.mass_matrix(q)
-    acc = np.array(qdd_d, dtype=float)
-    acc[r], acc[f] = ydd, 0.0  # the row below adds M_fr y'' and solves for q_f''; q_r'' = y'' - a q_f''
-    rhs = M[f] @ acc + (model.coriolis_matrix(q, qd) @ qd)[f] + model.forces(q, qd)[f]
-    return float(-rhs / (M[f, f] - a * M[f, r]))
+    q_d, qd_d, qdd_d, x = (np.asarray(v, dtype=float) for v in (q_d, qd_d, qdd_d, x))
+    y, yd, ydd = (q_d[:, r] + a * q_d[:, f], qd_d[:, r] + a * qd_d[:, f], qdd_d[:, r] + a * qdd_d[:, f])
+    q, qd = q_d.copy(), qd_d.copy()
+    q[:, f], qd[:, f] = x[:, 0], x[:, 1]
+    q[:, r], qd[:, r] = y - a * x[:, 0], yd - a * x[:, 1]
+    M = model.mass_matrices(q)
+    acc = qdd_d.copy()
+    acc[:, r], acc[:, f] = ydd, 0.0  # the row below adds M_fr y'' and solves for q_f''; q_r'' = y'' - a q_f''
+    k_f, d_f = model.stiffness_matrix()[f, f], model.damping_matrix()[f, f]
+    rhs = (np.einsum("mj,mj->m", M[:, f], acc) + model.coriolis_forces(q, qd)[:, f]
+           + k_f * q[:, f] + d_f * qd[:, f])
+    return -rhs / (M[:, f, f] - a * M[:, f, r])
+
+
+def internal_matrices_along(model: TwoFlexibleLink, link: int, alpha: float, q_d: np.ndarray, qd_d: np.ndarray,
+                            qdd_d: np.ndarray, h: float = 1e-7) -> np.ndarray:
+    """A_f(t) of (49)/(58) at m desired states (m, 4) -> (m, 2, 2): the Jacobian of (q_fi', q_fi'') at the
+    desired flexible state (central differences, step ``h`` in modal units), all states and steps at once."""
+    f, _ = _ROWS[link]
+    q_d, qd_d, qdd_d = (np.atleast_2d(np.asarray(v, dtype=float)) for v in (q_d, qd_d, qdd_d))
+    m = q_d.shape[0]
+    x0 = np.stack([q_d[:, f], qd_d[:, f]], axis=1)
+    steps = np.array([[h, 0.0], [-h, 0.0], [0.0, h], [0.0, -h]])  # +-h e_1, +-h e_2
+    x = (x0[None, :, :] + steps[:, None, :]).reshape(-1, 2)
+    acc = internal_acceleration(model, link, alpha, np.tile(q_d, (4, 1)), np.tile(qd_d, (4, 1)),
+                                np.tile(qdd_d, (4, 1)), x).reshape(4, m)
+    A = np.zeros((m, 2, 2))
+    A[:, 0, 1] = 1.0
+    A[:, 1, 0] = (acc[0] - acc[1]) / (2 * h)
+    A[:, 1, 1] = (acc[2] - acc[3]) / (2 * h)
+    return A
 
 
 def internal_matrix_along(model: TwoFlexibleLink, link: int, alpha: float, q_d: np.ndarray, qd_d: np.ndarray,
                           qdd_d: np.ndarray, h: float = 1e-7) -> np.ndarray:
-    """A_f(t) of (49)/(58): the Jacobian of (q_fi', q_fi'') at the desired flexible state (central
-    differences, step ``h`` in modal units)."""
-    f, _ = _ROWS[link]
-    x0 = np.array([q_d[f], qd_d[f]])
-    row = [(internal_acceleration(model, link, alpha, q_d, qd_d, qdd_d, x0 + h * e)
-            - internal_acceleration(model, link, alpha, q_d, qd_d, qdd_d, x0 - h * e)) / (2 * h) for e in np.eye(2)]
-    return np.array([[0.0, 1.0], row])
+    """A_f(t) of (49)/(58) at one desired state (``internal_matrices_along`` of one row)."""
+    return internal_matrices_along(model, link, alpha, q_d, qd_d, qdd_d, h)[0]
 
 
 @dataclass(frozen=True)
@@ -104,9 +122,13 @@ class PeriodicInternalDynamics:
         """A_f(t) (periodic extension)."""
         return np.asarray(self._spline(float(t) % self.period))
 
+    def at(self, t: np.ndarray) -> np.ndarray:
+        """A_f at an array of times (m,) -> (m, 2, 2) (periodic extension)."""
+        return np.asarray(self._spline(np.asarray(t, dtype=float) % self.period))
+
     def frozen_max_re(self) -> np.ndarray:
         """Largest real part of the frozen-time eigenvalues of A_f(t) at each grid instant [1/s]."""
-        return np.array([np.max(np.linalg.eigvals(Ak).real) for Ak in self.A])
+        return np.max(np.linalg.eigvals(self.A).real, axis=1)
 
     def mean_trace(self) -> float:
         """(1/T) int_0^T tr A_f(t) dt [1/s] (trapezoid on the periodic grid): by Liouville's formula the
@@ -118,8 +140,7 @@ class PeriodicInternalDynamics:
 def periodic_internal_dynamics(model: TwoFlexibleLink, motion: DesiredJointMotion, link: int,
                                alpha: float) -> PeriodicInternalDynamics:
     """A_f(t) of ``link`` at weight ``alpha`` on the grid of ``motion``."""
-    A = np.array([internal_matrix_along(model, link, alpha, q, qd, qdd)
-                  for q, qd, qdd in zip(motion.q, motion.qd, motion.qdd)])
+    A = internal_matrices_along(model, link, alpha, motion.q, motion.qd, motion.qdd)
     A[-1] = A[0]  # the grid's ends are the same instant of the periodic motion
     return PeriodicInternalDynamics(t=motion.t, A=A, period=motion.period)
 
@@ -138,29 +159,20 @@ class FloquetExponents:
         return float(self.exponents[0])
 
 
-def floquet_along(dynamics: PeriodicInternalDynamics, segments: int = 40, method: str = "DOP853",
-                  rtol: float = 1e-9) -> FloquetExponents:
+def floquet_along(dynamics: PeriodicInternalDynamics, substeps: int = 4) -> FloquetExponents:
     """Floquet exponents of x' = A_f(t) x over one period.
 
-    The monodromy matrix is the product of the transition matrices of ``segments`` equal parts of the
-    period (each from ``repro.analysis.floquet.monodromy`` started at the identity at its own t0),
-    renormalised after each factor with the logarithm of the scale kept, so that neither the decay of the
-    damped mode (exp(-40) over a period at alpha2 = 0.9) nor the growth above the singular weight over-
-    or underflows. An explicit method, Radau where it fails (stiff near the singular weight); each
-    segment starts from the identity, so atol = 1e-14 is small against its O(1) entries."""
+    The monodromy matrix is the fourth-order Magnus product (``repro.analysis.magnus``) with ``substeps``
+    steps per interval of the spline's grid (the knots, where A_f(t) is not smooth), A_f(t) evaluated once
+    at all the Gauss points. The product is renormalised with the logarithm of the scale kept, so that
+    neither the decay of the damped mode (exp(-40) over a period at alpha2 = 0.9) nor the growth above the
+    singular weight over- or underflows; an exponential integrator is exact for a constant A_f whatever its
+    stiffness (near the singular weight an eigenvalue -D/m~ -> -inf). Agrees with the adaptive DOP853
+    product of the transition matrices of 40 segments (rtol 1e-9) to about 1e-9 (tested)."""
     T = dynamics.period
-    h = T / segments
-    P, log_scale = np.eye(2), 0.0
-    for k in range(segments):
-        try:
-            Phi = floquet(dynamics, h, k * h, rtol=rtol, atol=1e-14, method=method).monodromy
-        except RuntimeError:  # stiff near the singular weight (an eigenvalue -D/m~ -> -inf): implicit
-            Phi = floquet(dynamics, h, k * h, rtol=rtol, atol=1e-14, method="Radau").monodromy
-        P = Phi @ P
-        norm = float(np.linalg.norm(P))
-        P, log_scale = P / norm, log_scale + np.log(norm)
+    scaled = magnus_monodromy(dynamics.at, dynamics.t, substeps)
     with np.errstate(divide="ignore"):
-        exps = (np.log(np.abs(np.linalg.eigvals(P))) + log_scale) / T
+        exps = (np.log(np.abs(np.linalg.eigvals(scaled.matrix))) + scaled.log_scale) / T
     return FloquetExponents(exponents=np.sort(exps)[::-1], period=T)
 
 
@@ -173,5 +185,5 @@ def paper_matrix(model: TwoFlexibleLink, q: np.ndarray, link: int, alpha: float)
 
 
 __all__ = ["DesiredJointMotion", "FloquetExponents", "PeriodicInternalDynamics", "desired_joint_motion",
-           "floquet_along", "internal_acceleration", "internal_matrix_along", "paper_matrix",
+           "floquet_along", "internal_acceleration", "internal_matrices_along", "internal_matrix_along", "paper_matrix",
            "periodic_internal_dynamics"]
