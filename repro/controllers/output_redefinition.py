@@ -141,7 +141,16 @@ class OutputRedefinition(ContinuousLaw):
         return self._ref
 
     def desired(self, t: float) -> DesiredOutputs:
-        """Desired joint motion and outputs at t (eq. 18 and the ``rates`` option)."""
+        """Desired joint motion and outputs at t (eq. 18 and the ``rates`` option), kept for the last t (an
+        implicit solver's finite-difference Jacobian asks for the same t at every column)."""
+        last = self.__dict__.get("_last_desired")
+        if last is not None and last[0] == t:
+            return last[1]
+        d = self._desired(t)
+        object.__setattr__(self, "_last_desired", (t, d))
+        return d
+
+    def _desired(self, t: float) -> DesiredOutputs:
         r = self._ref(t)
         beta, a = self.model.beta, self.weights
         if self.rates == "paper":
@@ -238,7 +247,7 @@ class OutputRedefinition(ContinuousLaw):
     def desired_state(self, t: float) -> tuple[np.ndarray, np.ndarray]:
         """(q, q') on the desired motion: [q_rd, q_fd] and its rates (per ``rates``)."""
         d = self.desired(t)
-        return d.q, d.qd
+        return d.q.copy(), d.qd.copy()
 
 
 __all__ = ["DesiredOutputs", "OutputRedefinition", "two_gains"]

@@ -79,6 +79,7 @@ class TwoFlexibleLink(MechanicalModel):
     m: int = field(default=2, init=False)
     _modes: tuple = field(default=(), init=False, repr=False, compare=False)
     _inertia: tuple = field(default=(), init=False, repr=False, compare=False)  # (G1, G2, Mrot), cached
+    _terms: tuple = field(default=(), init=False, repr=False, compare=False)  # (beta, K, D), cached
 
     output_names = ("x", "y")  # names of the entries of output(q)
 
@@ -110,6 +111,10 @@ class TwoFlexibleLink(MechanicalModel):
         object.__setattr__(self, "_modes", (mode1, mode2))
         W1, W2, Mrot = self._weights()
         object.__setattr__(self, "_inertia", (np.kron(W1, np.eye(2)), np.kron(W2, np.eye(2)), Mrot))
+        beta = np.array([md.phi_L / md.L for md in self.modes])
+        K = np.diag([0.0, 0.0, mode1.stiffness, mode2.stiffness])
+        D = np.diag([0.0, 0.0, *(2.0 * z * md.omega * md.modal_mass for z, md in zip(self.zeta, self.modes))])
+        object.__setattr__(self, "_terms", (beta, K, D))
 
     # --- modal data ------------------------------------------------------------------------------
     @property
@@ -125,7 +130,7 @@ class TwoFlexibleLink(MechanicalModel):
     @property
     def beta(self) -> np.ndarray:
         """beta_i = phi_i(L_i) / L_i [1/m] (eqs. 4-5)."""
-        return np.array([md.phi_L / md.L for md in self.modes])
+        return self._terms[0].copy()
 
     def virtual_angles(self, q: np.ndarray) -> np.ndarray:
         """Q_i = q_ri + beta_i q_fi [rad] (eqs. 4-5)."""
@@ -239,17 +244,16 @@ class TwoFlexibleLink(MechanicalModel):
 
     def stiffness_matrix(self) -> np.ndarray:
         """K = diag(0, 0, k_1, k_2) [N m / unit q_f^2]."""
-        return np.diag([0.0, 0.0, self.modes[0].stiffness, self.modes[1].stiffness])
+        return self._terms[1].copy()
 
     def damping_matrix(self) -> np.ndarray:
         """D = diag(0, 0, 2 zeta_i omega_i m_link_i) (modal damping)."""
-        d = [2.0 * z * md.omega * md.modal_mass for z, md in zip(self.zeta, self.modes)]
-        return np.diag([0.0, 0.0, *d])
+        return self._terms[2].copy()
 
     def forces(self, q: np.ndarray, qd: np.ndarray) -> np.ndarray:
         """Everything but the inputs: K q + D q'."""
-        return self.stiffness_matrix() @ np.asarray(q, dtype=float) + self.damping_matrix() @ np.asarray(
-            qd, dtype=float)
+        _, K, D = self._terms
+        return K @ np.asarray(q, dtype=float) + D @ np.asarray(qd, dtype=float)
 
     def input_matrix(self, q: np.ndarray) -> np.ndarray:
         """H = [[1, 0], [0, 1], [0, 0], [0, 0]] (motor torques on the joint angles)."""
