@@ -296,3 +296,16 @@ def test_one_rigidity_for_both_links() -> None:
     assert_allclose(TwoFlexibleLink(EI=40.0).natural_frequencies, 2.0 * TwoFlexibleLink(EI=10.0).natural_frequencies)
     with pytest.raises(ValueError, match=r"model\.EI\[0\]"):
         TwoFlexibleLink(EI=-1.0)
+
+
+def test_batched_terms_equal_the_single_state_ones(model: TwoFlexibleLink) -> None:
+    """mass_matrices and coriolis_forces on a stack are M(q) and C(q, q') q' of each state (rounding)."""
+    rng = np.random.default_rng(11)
+    states = [random_state(rng) for _ in range(N_SAMPLES)]
+    q = np.array([s[0] for s in states])
+    qd = np.array([s[1] for s in states])
+    M = model.mass_matrices(q)
+    c = model.coriolis_forces(q, qd)
+    for k in range(N_SAMPLES):
+        assert_allclose(M[k], model.mass_matrix(q[k]), rtol=1e-13, atol=1e-15)
+        assert_allclose(c[k], model.coriolis_matrix(q[k], qd[k]) @ qd[k], rtol=1e-12, atol=1e-14)
