@@ -14,9 +14,9 @@ from __future__ import annotations
 
 import numpy as np
 
-from repro.controllers.base import ControlOutput, Controller
+from repro.controllers.base import BatchedLaw, ControlOutput, Controller
 from repro.integrators.base import Jacobian
-from repro.models.base import Model
+from repro.models.base import BatchedDynamics, Model
 from repro.plant import PlantEffects
 
 
@@ -75,6 +75,29 @@ class ClosedLoop:
         """x(t0) with the controller's own initial state."""
         z0 = self.controller.initial_state(t0, q0, qd0)
         return np.concatenate([np.asarray(q0, float), np.asarray(qd0, float), z0])
+
+    def loop_jacobian(self) -> Jacobian | None:
+        """d x'/d x of the continuous loop x' = f(t, x, control(t, x)) (the input recomputed at every
+        evaluation) by forward differences, all n_x perturbed states in one call of the model's and the
+        controller's stacked evaluation (``BatchedDynamics``, ``BatchedLaw``): for a loop without controller
+        state or plant effects; otherwise ``stiff_jacobian()``. Step ``sqrt(eps) max(|x_j|, 1)``; an
+        implicit method needs the Jacobian for its Newton iterations only (its error estimate does not
+        depend on it), and this one replaces the solver's own column-by-column differences."""
+        if (self.n_z or self.plant is not None or not isinstance(self.model, BatchedDynamics)
+                or not isinstance(self.controller, BatchedLaw)):
+            return self.stiff_jacobian()
+        n, model, controller = self.n, self.model, self.controller
+        root_eps = float(np.sqrt(np.finfo(float).eps))
+
+        def jac(t: float, x: np.ndarray) -> np.ndarray:
+            x = np.asarray(x, dtype=float)
+            h = root_eps * np.maximum(np.abs(x), 1.0)
+            X = np.vstack([x, x + np.diag(h)])
+            q, qd = X[:, :n], X[:, n:]
+            F = np.hstack([qd, model.batched_accelerations(q, qd, controller.batched_torques(t, q, qd))])
+            return ((F[1:] - F[0]) / h[:, None]).T
+
+        return jac
 
     def stiff_jacobian(self) -> Jacobian | None:
         """The stiff part of the loop's Jacobian from the model's spring matrices (None without them).

@@ -8,7 +8,7 @@ computation; ``signals`` returns the quantities worth logging at one sample (pur
 from __future__ import annotations
 
 from dataclasses import dataclass
-from typing import Protocol
+from typing import Protocol, runtime_checkable
 
 import numpy as np
 
@@ -42,6 +42,15 @@ class Controller(Protocol):
 
     def desired_state(self, t: float) -> tuple[np.ndarray, np.ndarray]:
         """Motor coordinates and velocities (q, q') on the desired motion at time t."""
+
+
+@runtime_checkable
+class BatchedLaw(Protocol):
+    """A continuous law without controller state that evaluates its torques on a stack of states at one
+    time (an implicit solver's finite-difference Jacobian: all columns in one call)."""
+
+    def batched_torques(self, t: float, q: np.ndarray, qd: np.ndarray) -> np.ndarray:
+        """The inputs at the states (m, n), (m, n_u)."""
 
 
 class ContinuousLaw:

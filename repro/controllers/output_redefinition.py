@@ -196,6 +196,37 @@ class OutputRedefinition(ContinuousLaw):
                 - g2 * c[3] - g2 * elastic[1])
         return np.array([tau1, tau2])
 
+    def batched_torques(self, t: float, q: np.ndarray, qd: np.ndarray) -> np.ndarray:
+        """tau of ``linearising_torque`` with the u of (27), (36) at a stack of states (m, 4) at one t,
+        (m, 2) (``evaluate`` to rounding: the model terms are taken on stacks)."""
+        q, qd = np.asarray(q, dtype=float), np.asarray(qd, dtype=float)
+        d = self.desired(t)
+        a = self.weights
+        y, yd = q[:, :2] + a * q[:, 2:], qd[:, :2] + a * qd[:, 2:]
+        u = d.ydd + self._kd * (d.yd - yd) + self._kp * (d.y - y)
+        M = self.model.mass_matrices(q)
+        c = self.model.coriolis_forces(q, qd)
+        elastic = (np.diag(self.model.stiffness_matrix())[2:] * q[:, 2:]
+                   + np.diag(self.model.damping_matrix())[2:] * qd[:, 2:])
+        if self.coupling == "exact":
+            Mt = M[:, 2:, 2:] - M[:, 2:, :2] * a[None, None, :]
+            rhs = np.einsum("mij,mj->mi", M[:, 2:, :2], u) + c[:, 2:] + elastic
+            qf_dd = -np.linalg.solve(Mt, rhs[..., None])[..., 0]
+            return (np.einsum("mij,mj->mi", M[:, :2, :2], u - a * qf_dd)
+                    + np.einsum("mij,mj->mi", M[:, :2, 2:], qf_dd) + c[:, :2])
+        m1, m2 = M[:, 2, 2] - a[0] * M[:, 2, 0], M[:, 3, 3] - a[1] * M[:, 3, 1]
+        if min(np.min(np.abs(m1)), np.min(np.abs(m2))) < 1e-12:
+            raise ZeroDivisionError("alpha makes M33 - a1 M31 or M44 - a2 M42 vanish (the singular weights "
+                                    "of eqs. 25, 34)")
+        g1 = (M[:, 0, 2] - a[0] * M[:, 0, 0]) / m1
+        g2 = (M[:, 1, 3] - a[1] * M[:, 1, 1]) / m2
+        qdd_other = d.qdd[:2]
+        tau1 = ((M[:, 0, 0] - g1 * M[:, 2, 0]) * u[:, 0] + (M[:, 0, 1] - g1 * M[:, 2, 1]) * qdd_other[1]
+                + c[:, 0] - g1 * c[:, 2] - g1 * elastic[:, 0])
+        tau2 = ((M[:, 1, 0] - g2 * M[:, 3, 0]) * qdd_other[0] + (M[:, 1, 1] - g2 * M[:, 3, 1]) * u[:, 1]
+                + c[:, 1] - g2 * c[:, 3] - g2 * elastic[:, 1])
+        return np.stack([tau1, tau2], axis=1)
+
     def _law(self, t: float, q: np.ndarray, qd: np.ndarray) -> tuple[np.ndarray, np.ndarray, DesiredOutputs]:
         d = self.desired(t)
         y, yd = self.outputs(q, qd)

@@ -73,11 +73,12 @@ class AdaptiveRK:
                 progress(float(times[k + 1]))
         return rec.solution()
 
-    def _jacobian(self, system: System) -> dict[str, Jacobian]:
-        """``jac=`` for an implicit method when the model supplies its spring matrices; else nothing."""
+    def _jacobian(self, system: System, continuous: bool = False) -> dict[str, Jacobian]:
+        """``jac=`` for an implicit method: under a held input the stiff part from the model's spring
+        matrices, for a continuous controller the loop's own (``System.loop_jacobian``); else nothing."""
         if self.method not in _IMPLICIT:
             return {}
-        jac = system.stiff_jacobian()
+        jac = system.loop_jacobian() if continuous else system.stiff_jacobian()
         return {} if jac is None else {"jac": jac}
 
     def _continuous(self, system: System, x0: np.ndarray, times: np.ndarray, rec: Recorder,
@@ -94,7 +95,7 @@ class AdaptiveRK:
 
         leaves_bound.terminal = True  # type: ignore[attr-defined]
         sol = solve_ivp(f, (times[0], times[-1]), x0, method=self.method, rtol=self.rtol,
-                        atol=self.atol, t_eval=times, events=leaves_bound, **self._jacobian(system))
+                        atol=self.atol, t_eval=times, events=leaves_bound, **self._jacobian(system, True))
         rec.n_evaluations += int(sol.nfev)
         for k in range(sol.y.shape[1]):
             x = sol.y[:, k]

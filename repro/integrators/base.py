@@ -33,6 +33,9 @@ class System(Protocol):
     def stiff_jacobian(self) -> Jacobian | None:
         """The stiff part of d x'/d x (for an implicit method's Newton iterations), or None."""
 
+    def loop_jacobian(self) -> Jacobian | None:
+        """d x'/d x with the input recomputed from x (a continuous controller), or the stiff part, or None."""
+
 
 ProgressFn = Callable[[float], None]
 

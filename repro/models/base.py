@@ -51,6 +51,15 @@ class Model(Protocol):
 
 
 @runtime_checkable
+class BatchedDynamics(Protocol):
+    """A model that evaluates its forward dynamics on a stack of states at once (an implicit solver's
+    finite-difference Jacobian: all columns in one call)."""
+
+    def batched_accelerations(self, q: np.ndarray, qd: np.ndarray, u: np.ndarray) -> np.ndarray:
+        """q'' at the states (m, n) for the inputs (m, n_u), (m, n)."""
+
+
+@runtime_checkable
 class EndEffectorCoordinates(Protocol):
     """A model whose motor coordinates follow from end-effector coordinates (an initial state given as
     ``sim.p0``)."""

@@ -197,7 +197,7 @@ class TwoFlexibleLink(MechanicalModel):
 
     @last_call
     def _frames(self, q: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
-        """``_frame_parts`` at one q, kept for the last q (M and dM/dq share them)."""
+        """``_frame_parts`` at one q or a stack, kept for the last q (M and dM/dq share them)."""
         return self._frame_parts(q)
 
     @last_call
@@ -222,25 +222,36 @@ class TwoFlexibleLink(MechanicalModel):
         """C(q, q') from the Christoffel symbols of M (``MechanicalModel``), kept for the last (q, q')."""
         return super().coriolis_matrix(q, qd)
 
+    @last_call
     def mass_matrices(self, q: np.ndarray) -> np.ndarray:
         """M(q) at a stack of configurations q (m, 4) -> (m, 4, 4) (the batched ``mass_matrix``: equal to it
-        to rounding, the products being taken on stacks)."""
+        to rounding, the products being taken on stacks), kept for the last stack."""
         G1, G2, Mrot = self._inertia
-        Z1, Z2, _, _ = self._frame_parts(np.asarray(q, dtype=float))
+        Z1, Z2, _, _ = self._frames(q)
         M = np.swapaxes(Z1, -1, -2) @ G1 @ Z1 + np.swapaxes(Z2, -1, -2) @ G2 @ Z2 + Mrot
         return 0.5 * (M + np.swapaxes(M, -1, -2))
 
+    @last_call
     def coriolis_forces(self, q: np.ndarray, qd: np.ndarray) -> np.ndarray:
         """C(q, q') q' at a stack of states (m, 4) -> (m, 4): with the Christoffel symbols of M,
-        [C q']_i = sum_jk (dM_k[i, j] - 1/2 dM_i[j, k]) q'_j q'_k (dM_k = dM/dq_k, symmetric)."""
+        [C q']_i = sum_jk (dM_k[i, j] - 1/2 dM_i[j, k]) q'_j q'_k (dM_k = dM/dq_k, symmetric); kept for the
+        last stack."""
         G1, G2, _ = self._inertia
-        qd = np.asarray(qd, dtype=float)
-        Z1, Z2, dZ1, dZ2 = self._frame_parts(np.asarray(q, dtype=float))
+        Z1, Z2, dZ1, dZ2 = self._frames(q)
         T = (np.swapaxes(dZ1, -1, -2) @ (G1 @ Z1)[..., None, :, :]
              + np.swapaxes(dZ2, -1, -2) @ (G2 @ Z2)[..., None, :, :])
         dM = T + np.swapaxes(T, -1, -2)  # (m, 4, 4, 4): dM[:, k] = dM/dq_k
-        return (np.einsum("mkij,mj,mk->mi", dM, qd, qd)
-                - 0.5 * np.einsum("mijk,mj,mk->mi", dM, qd, qd))
+        dM_qd = (dM @ qd[:, None, :, None])[..., 0]  # (m, 4, 4): [k, i] = (dM_k q')_i
+        mdot_qd = np.sum(dM_qd * qd[:, :, None], axis=1)  # sum_k q'_k dM_k q'
+        return mdot_qd - 0.5 * np.sum(dM_qd * qd[:, None, :], axis=2)
+
+    def batched_accelerations(self, q: np.ndarray, qd: np.ndarray, u: np.ndarray) -> np.ndarray:
+        """Forward dynamics q'' = M^-1 (H u - C q' - K q - D q') at a stack of states (m, 4), inputs (m, 2)
+        (``accelerations`` to rounding)."""
+        q, qd, u = (np.asarray(v, dtype=float) for v in (q, qd, u))
+        _, K, D = self._terms
+        rhs = u @ _H.T - self.coriolis_forces(q, qd) - q @ K.T - qd @ D.T
+        return np.linalg.solve(self.mass_matrices(q), rhs[..., None])[..., 0]
 
     def stiffness_matrix(self) -> np.ndarray:
         """K = diag(0, 0, k_1, k_2) [N m / unit q_f^2]."""

@@ -10,6 +10,7 @@ from numpy.testing import assert_allclose
 
 from repro.controllers.output_redefinition import OutputRedefinition
 from repro.models.two_flexible_link import TwoFlexibleLink
+from repro.simulation import ClosedLoop
 from repro.trajectories.triangle import Triangle
 
 
@@ -101,3 +102,37 @@ def test_consistent_rates_differentiate_the_reference(controller: OutputRedefini
 def test_bad_parameters_name_the_key(kwargs: dict, key: str) -> None:
     with pytest.raises(ValueError, match=key):
         OutputRedefinition(TwoFlexibleLink(), Triangle(), dt_reference=0.05, **kwargs)
+
+
+@pytest.mark.parametrize("coupling", ["hierarchical", "exact"])
+def test_batched_torques_equal_the_single_state_law(controller: OutputRedefinition, coupling: str) -> None:
+    """batched_torques on a stack of states is evaluate() at each state (rounding of the stacked terms)."""
+    law = dataclasses.replace(controller, coupling=coupling)
+    rng = np.random.default_rng(8)
+    t = 1.3
+    q0, qd0 = law.desired_state(t)
+    q = q0 + rng.normal(scale=[0.05, 0.05, 1e-3, 1e-3], size=(6, 4))
+    qd = qd0 + rng.normal(scale=[0.2, 0.2, 1e-2, 1e-2], size=(6, 4))
+    tau = law.batched_torques(t, q, qd)
+    for k in range(6):
+        assert_allclose(tau[k], law.evaluate(t, q[k], qd[k], np.zeros(0)).u, rtol=1e-10, atol=1e-12)
+
+
+@pytest.mark.parametrize("EI", [10.0, 1.0e4])
+def test_loop_jacobian_is_the_derivative_of_the_closed_loop(controller: OutputRedefinition, EI: float) -> None:
+    """ClosedLoop.loop_jacobian (forward differences on the stacked loop) against central differences of
+    the single-state closed loop x' = f(t, x, control(t, x)); EI = 1e4 is the rigid_arm control's arm."""
+    model = TwoFlexibleLink(EI=EI)
+    law = dataclasses.replace(controller, model=model)
+    loop = ClosedLoop(model, law)
+    t = 0.7
+    q0, qd0 = law.desired_state(t)
+    x = np.concatenate([q0, qd0]) + np.random.default_rng(9).normal(scale=1e-4, size=8)
+    J = loop.loop_jacobian()(t, x)
+
+    def f(xx: np.ndarray) -> np.ndarray:
+        return loop.dynamics(t, xx, loop.control(t, xx))
+
+    h = 1e-6 * np.maximum(np.abs(x), 1.0)
+    fd = np.stack([(f(x + hk * e) - f(x - hk * e)) / (2 * hk) for hk, e in zip(h, np.eye(8))], axis=1)
+    assert_allclose(J, fd, rtol=1e-5, atol=1e-6 * np.max(np.abs(fd)))

@@ -38,6 +38,10 @@ class Oscillator:
         """No analytic stiff part: scipy differentiates."""
         return None
 
+    def loop_jacobian(self) -> None:
+        """None either: scipy differentiates."""
+        return None
+
     @staticmethod
     def exact(t: float) -> np.ndarray:
         """Solution from x0 = (1, 0)."""
@@ -60,6 +64,10 @@ class CosScalar:
 
     def stiff_jacobian(self) -> None:
         """No analytic stiff part: scipy differentiates."""
+        return None
+
+    def loop_jacobian(self) -> None:
+        """None either: scipy differentiates."""
         return None
 
     @staticmethod
@@ -89,6 +97,10 @@ class ScalarFeedback:
         """No analytic stiff part: scipy differentiates."""
         return None
 
+    def loop_jacobian(self) -> None:
+        """None either: scipy differentiates."""
+        return None
+
     def zoh_factor(self, dt: float) -> float:
         """Exact sampled-data map x_{k+1} = phi x_k with u held over [t_k, t_k + dt)."""
         e = np.exp(self.a * dt)
@@ -113,6 +125,10 @@ class Growth:
         """No analytic stiff part: scipy differentiates."""
         return None
 
+    def loop_jacobian(self) -> None:
+        """None either: scipy differentiates."""
+        return None
+
 
 class NaNAfter:
     """x' = -x until t_bad, then the dynamics return NaN."""
@@ -133,6 +149,10 @@ class NaNAfter:
 
     def stiff_jacobian(self) -> None:
         """No analytic stiff part: scipy differentiates."""
+        return None
+
+    def loop_jacobian(self) -> None:
+        """None either: scipy differentiates."""
         return None
 
 
@@ -158,6 +178,10 @@ class Counting:
 
     def stiff_jacobian(self) -> None:
         """No analytic stiff part: scipy differentiates."""
+        return None
+
+    def loop_jacobian(self) -> None:
+        """None either: scipy differentiates."""
         return None
 
 
@@ -553,6 +577,10 @@ class StiffLinear:
         """No analytic stiff part: scipy differentiates."""
         return None
 
+    def loop_jacobian(self) -> None:
+        """None either: scipy differentiates."""
+        return None
+
 
 @pytest.mark.parametrize("hold", [False, True])
 @pytest.mark.parametrize("method", ["LSODA", "Radau", "BDF"])
@@ -584,6 +612,10 @@ class StiffSampled:
 
     def stiff_jacobian(self) -> None:
         """No analytic stiff part: scipy differentiates."""
+        return None
+
+    def loop_jacobian(self) -> None:
+        """None either: scipy differentiates."""
         return None
 
 
