@@ -40,7 +40,7 @@ from repro.papers.raouf2013.time_varying import (desired_joint_motion, floquet_a
                                                   periodic_internal_dynamics)
 from repro.results import Result
 from repro.simulation import ClosedLoop
-from repro.trajectories.virtual_space import QuasiStaticReference
+from repro.trajectories.virtual_space import quasi_static_reference
 
 
 def _built(cfg: DictConfig) -> None:
@@ -81,7 +81,7 @@ def _configuration_path(cfg: DictConfig, model: TwoFlexibleLink, dt: float) -> t
     """Times and joint coordinates q_d(t) = [q_rd, q_fd] of the quasi-static reference over one period
     (grid step ``dt`` [s])."""
     trajectory = build(cfg.trajectory)
-    ref = QuasiStaticReference(model, trajectory, dt, int(cfg.controller.elbow))
+    ref = quasi_static_reference(model, trajectory, dt, int(cfg.controller.elbow))
     t = ref.t_grid
     q = np.array([np.concatenate([p.q_r, p.q_f]) for p in (ref(tk) for tk in t)])
     return t, q
@@ -224,8 +224,8 @@ def floquet_analysis(cfg: DictConfig, name: str, progress: ProgressFn | None = N
     check) and the largest relative size of Delta(t) = A_f(t) - A_f0 (53), (59) over the period."""
     start = time.perf_counter()
     model = build(cfg.model)
-    ref = QuasiStaticReference(model, build(cfg.trajectory), float(cfg.controller.dt_reference),
-                               int(cfg.controller.elbow))
+    ref = quasi_static_reference(model, build(cfg.trajectory), float(cfg.controller.dt_reference),
+                                 int(cfg.controller.elbow))
     motion = desired_joint_motion(ref, 800)
     grid = _FLOQUET_GRID
     data: dict[str, Any] = {"alpha": grid}
@@ -266,8 +266,8 @@ def sector_analysis(cfg: DictConfig, name: str, progress: ProgressFn | None = No
     first-harmonic form of g at other angles (the structure (48) assumes)."""
     start = time.perf_counter()
     model = build(cfg.model)
-    ref = QuasiStaticReference(model, build(cfg.trajectory), float(cfg.controller.dt_reference),
-                               int(cfg.controller.elbow))
+    ref = quasi_static_reference(model, build(cfg.trajectory), float(cfg.controller.dt_reference),
+                                 int(cfg.controller.elbow))
     motion = desired_joint_motion(ref, 800)
     sec = sector_along(model, motion.t, motion.q, motion.qd, motion.qdd)
     k_t = np.abs(sec.a) + np.abs(sec.b)
