@@ -112,6 +112,7 @@ class OutputRedefinition(ContinuousLaw):
     _kp: np.ndarray = field(init=False, repr=False)
     _kd: np.ndarray = field(init=False, repr=False)
     _ref: QuasiStaticReference = field(init=False, repr=False)
+    _terms: tuple = field(init=False, repr=False)  # (a, K_f, D_f): weights and modal stiffness, damping
 
     n_z = 0
 
@@ -127,13 +128,16 @@ class OutputRedefinition(ContinuousLaw):
         if self.elbow not in (1, -1):
             raise ValueError(f"controller.elbow must be +1 or -1, got {self.elbow!r}")
         positive("dt_reference", self.dt_reference)
+        object.__setattr__(self, "_terms", (np.array([self.alpha1, self.alpha2]) * self.model.beta,
+                                            np.diag(self.model.stiffness_matrix())[2:],
+                                            np.diag(self.model.damping_matrix())[2:]))
         object.__setattr__(self, "_ref", quasi_static_reference(self.model, self.trajectory,
                                                                 float(self.dt_reference), self.elbow))
 
     @property
     def weights(self) -> np.ndarray:
         """a_i = alpha_i beta_i [1/m-ish: rad per unit q_f]."""
-        return np.array([self.alpha1, self.alpha2]) * self.model.beta
+        return self._terms[0].copy()
 
     @property
     def reference(self) -> QuasiStaticReference:
@@ -176,10 +180,8 @@ class OutputRedefinition(ContinuousLaw):
         """
         M = self.model.mass_matrix(q)
         c = self.model.coriolis_matrix(q, qd) @ qd
-        Kf = np.diag(self.model.stiffness_matrix())[2:]
-        Df = np.diag(self.model.damping_matrix())[2:]
+        a, Kf, Df = self._terms
         elastic = Kf * q[2:] + Df * qd[2:]
-        a = self.weights
         if self.coupling == "exact":
             Mt = M[2:, 2:] - M[2:, :2] * a[None, :]
             qf_dd = -np.linalg.solve(Mt, M[2:, :2] @ u + c[2:] + elastic)
@@ -206,8 +208,7 @@ class OutputRedefinition(ContinuousLaw):
         u = d.ydd + self._kd * (d.yd - yd) + self._kp * (d.y - y)
         M = self.model.mass_matrices(q)
         c = self.model.coriolis_forces(q, qd)
-        elastic = (np.diag(self.model.stiffness_matrix())[2:] * q[:, 2:]
-                   + np.diag(self.model.damping_matrix())[2:] * qd[:, 2:])
+        elastic = self._terms[1] * q[:, 2:] + self._terms[2] * qd[:, 2:]
         if self.coupling == "exact":
             Mt = M[:, 2:, 2:] - M[:, 2:, :2] * a[None, None, :]
             rhs = np.einsum("mij,mj->mi", M[:, 2:, :2], u) + c[:, 2:] + elastic
