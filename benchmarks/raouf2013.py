@@ -3,8 +3,9 @@
 Run ``python benchmarks/raouf2013.py`` (writes ``benchmarks/raouf2013.md`` and ``.json``).
 
 * Floquet, per weight [ms] (the ``floquet`` experiment computes ~90 weights per run): A_f(t) on the 801
-  instants of the period one instant at a time (the former loop) against all instants in one stacked call
-  (``internal_matrices_along``), and the monodromy by the former route (the renormalised product of the
+  instants of the period one instant per call (the former loop's pattern; the single-state code it called
+  is gone, so this is the stacked code with one row, a lower bound on the former cost) against all instants
+  in one stacked call (``internal_matrices_along``), and the monodromy by the former route (the renormalised product of the
   DOP853 transition matrices of 40 segments, rtol 1e-9, the spline called at every right-hand side)
   against the fourth-order Magnus product on the spline's knots (``floquet_along``), with the largest
   exponents of both.
