@@ -112,6 +112,7 @@ class OutputRedefinition(ContinuousLaw):
     _kp: np.ndarray = field(init=False, repr=False)
     _kd: np.ndarray = field(init=False, repr=False)
     _ref: QuasiStaticReference = field(init=False, repr=False)
+    _terms: tuple = field(init=False, repr=False)  # (a, K_f, D_f): weights and modal stiffness, damping
 
     n_z = 0
 
@@ -127,13 +128,16 @@ class OutputRedefinition(ContinuousLaw):
         if self.elbow not in (1, -1):
             raise ValueError(f"controller.elbow must be +1 or -1, got {self.elbow!r}")
         positive("dt_reference", self.dt_reference)
+        object.__setattr__(self, "_terms", (np.array([self.alpha1, self.alpha2]) * self.model.beta,
+                                            np.diag(self.model.stiffness_matrix())[2:],
+                                            np.diag(self.model.damping_matrix())[2:]))
         object.__setattr__(self, "_ref", quasi_static_reference(self.model, self.trajectory,
                                                                 float(self.dt_reference), self.elbow))
 
     @property
     def weights(self) -> np.ndarray:
         """a_i = alpha_i beta_i [1/m-ish: rad per unit q_f]."""
-        return np.array([self.alpha1, self.alpha2]) * self.model.beta
+        return self._terms[0].copy()
 
     @property
     def reference(self) -> QuasiStaticReference:
@@ -141,7 +145,16 @@ class OutputRedefinition(ContinuousLaw):
         return self._ref
 
     def desired(self, t: float) -> DesiredOutputs:
-        """Desired joint motion and outputs at t (eq. 18 and the ``rates`` option)."""
+        """Desired joint motion and outputs at t (eq. 18 and the ``rates`` option), kept for the last t (an
+        implicit solver's finite-difference Jacobian asks for the same t at every column)."""
+        last = self.__dict__.get("_last_desired")
+        if last is not None and last[0] == t:
+            return last[1]
+        d = self._desired(t)
+        object.__setattr__(self, "_last_desired", (t, d))
+        return d
+
+    def _desired(self, t: float) -> DesiredOutputs:
         r = self._ref(t)
         beta, a = self.model.beta, self.weights
         if self.rates == "paper":
@@ -167,10 +180,8 @@ class OutputRedefinition(ContinuousLaw):
         """
         M = self.model.mass_matrix(q)
         c = self.model.coriolis_matrix(q, qd) @ qd
-        Kf = np.diag(self.model.stiffness_matrix())[2:]
-        Df = np.diag(self.model.damping_matrix())[2:]
+        a, Kf, Df = self._terms
         elastic = Kf * q[2:] + Df * qd[2:]
-        a = self.weights
         if self.coupling == "exact":
             Mt = M[2:, 2:] - M[2:, :2] * a[None, :]
             qf_dd = -np.linalg.solve(Mt, M[2:, :2] @ u + c[2:] + elastic)
@@ -186,6 +197,36 @@ class OutputRedefinition(ContinuousLaw):
         tau2 = ((M[1, 0] - g2 * M[3, 0]) * qdd_other[0] + (M[1, 1] - g2 * M[3, 1]) * u[1] + c[1]
                 - g2 * c[3] - g2 * elastic[1])
         return np.array([tau1, tau2])
+
+    def batched_torques(self, t: float, q: np.ndarray, qd: np.ndarray) -> np.ndarray:
+        """tau of ``linearising_torque`` with the u of (27), (36) at a stack of states (m, 4) at one t,
+        (m, 2) (``evaluate`` to rounding: the model terms are taken on stacks)."""
+        q, qd = np.asarray(q, dtype=float), np.asarray(qd, dtype=float)
+        d = self.desired(t)
+        a = self.weights
+        y, yd = q[:, :2] + a * q[:, 2:], qd[:, :2] + a * qd[:, 2:]
+        u = d.ydd + self._kd * (d.yd - yd) + self._kp * (d.y - y)
+        M = self.model.mass_matrices(q)
+        c = self.model.coriolis_forces(q, qd)
+        elastic = self._terms[1] * q[:, 2:] + self._terms[2] * qd[:, 2:]
+        if self.coupling == "exact":
+            Mt = M[:, 2:, 2:] - M[:, 2:, :2] * a[None, None, :]
+            rhs = np.einsum("mij,mj->mi", M[:, 2:, :2], u) + c[:, 2:] + elastic
+            qf_dd = -np.linalg.solve(Mt, rhs[..., None])[..., 0]
+            return (np.einsum("mij,mj->mi", M[:, :2, :2], u - a * qf_dd)
+                    + np.einsum("mij,mj->mi", M[:, :2, 2:], qf_dd) + c[:, :2])
+        m1, m2 = M[:, 2, 2] - a[0] * M[:, 2, 0], M[:, 3, 3] - a[1] * M[:, 3, 1]
+        if min(np.min(np.abs(m1)), np.min(np.abs(m2))) < 1e-12:
+            raise ZeroDivisionError("alpha makes M33 - a1 M31 or M44 - a2 M42 vanish (the singular weights "
+                                    "of eqs. 25, 34)")
+        g1 = (M[:, 0, 2] - a[0] * M[:, 0, 0]) / m1
+        g2 = (M[:, 1, 3] - a[1] * M[:, 1, 1]) / m2
+        qdd_other = d.qdd[:2]
+        tau1 = ((M[:, 0, 0] - g1 * M[:, 2, 0]) * u[:, 0] + (M[:, 0, 1] - g1 * M[:, 2, 1]) * qdd_other[1]
+                + c[:, 0] - g1 * c[:, 2] - g1 * elastic[:, 0])
+        tau2 = ((M[:, 1, 0] - g2 * M[:, 3, 0]) * qdd_other[0] + (M[:, 1, 1] - g2 * M[:, 3, 1]) * u[:, 1]
+                + c[:, 1] - g2 * c[:, 3] - g2 * elastic[:, 1])
+        return np.stack([tau1, tau2], axis=1)
 
     def _law(self, t: float, q: np.ndarray, qd: np.ndarray) -> tuple[np.ndarray, np.ndarray, DesiredOutputs]:
         d = self.desired(t)
@@ -238,7 +279,7 @@ class OutputRedefinition(ContinuousLaw):
     def desired_state(self, t: float) -> tuple[np.ndarray, np.ndarray]:
         """(q, q') on the desired motion: [q_rd, q_fd] and its rates (per ``rates``)."""
         d = self.desired(t)
-        return d.q, d.qd
+        return d.q.copy(), d.qd.copy()
 
 
 __all__ = ["DesiredOutputs", "OutputRedefinition", "two_gains"]

@@ -40,7 +40,7 @@ from repro.papers.raouf2013.time_varying import (desired_joint_motion, floquet_a
                                                   periodic_internal_dynamics)
 from repro.results import Result
 from repro.simulation import ClosedLoop
-from repro.trajectories.virtual_space import QuasiStaticReference
+from repro.trajectories.virtual_space import quasi_static_reference
 
 
 def _built(cfg: DictConfig) -> None:
@@ -81,7 +81,7 @@ def _configuration_path(cfg: DictConfig, model: TwoFlexibleLink, dt: float) -> t
     """Times and joint coordinates q_d(t) = [q_rd, q_fd] of the quasi-static reference over one period
     (grid step ``dt`` [s])."""
     trajectory = build(cfg.trajectory)
-    ref = QuasiStaticReference(model, trajectory, dt, int(cfg.controller.elbow))
+    ref = quasi_static_reference(model, trajectory, dt, int(cfg.controller.elbow))
     t = ref.t_grid
     q = np.array([np.concatenate([p.q_r, p.q_f]) for p in (ref(tk) for tk in t)])
     return t, q
@@ -200,16 +200,16 @@ def _floquet_point(model: TwoFlexibleLink, motion: Any, link: int, alpha: float)
     weight of prop. 1, and the linear internal dynamics are not defined there)."""
     dyn = periodic_internal_dynamics(model, motion, link, alpha)
     f, r = (2, 0) if link == 1 else (3, 1)
-    masses = [model.mass_matrix(q) for q in motion.q]
-    m_t = np.array([M[f, f] - alpha * model.beta[link - 1] * M[f, r] for M in masses])
+    masses = model.mass_matrices(motion.q)
+    m_t = masses[:, f, f] - alpha * model.beta[link - 1] * masses[:, f, r]
     if m_t.min() <= 0.0 <= m_t.max():
         return float("inf"), float("inf"), float("inf")
     frozen = dyn.frozen_max_re()
     try:
         largest = floquet_along(dyn).largest
-    except (RuntimeError, ValueError, np.linalg.LinAlgError):
-        # a linear flow started at the identity leaves the floating-point range within one segment
-        # (0.1 s) only by growing: just above the singular weight, where an exponent is of order 1e4 1/s
+    except (ValueError, np.linalg.LinAlgError):
+        # a step's transition matrix leaves the floating-point range only by growing: just above the
+        # singular weight, where an exponent is of order 1e4 1/s and more
         largest = float("inf")
     return largest, float(frozen.max()), float(np.mean(frozen[:-1]))
 
@@ -224,8 +224,8 @@ def floquet_analysis(cfg: DictConfig, name: str, progress: ProgressFn | None = N
     check) and the largest relative size of Delta(t) = A_f(t) - A_f0 (53), (59) over the period."""
     start = time.perf_counter()
     model = build(cfg.model)
-    ref = QuasiStaticReference(model, build(cfg.trajectory), float(cfg.controller.dt_reference),
-                               int(cfg.controller.elbow))
+    ref = quasi_static_reference(model, build(cfg.trajectory), float(cfg.controller.dt_reference),
+                                 int(cfg.controller.elbow))
     motion = desired_joint_motion(ref, 800)
     grid = _FLOQUET_GRID
     data: dict[str, Any] = {"alpha": grid}
@@ -266,8 +266,8 @@ def sector_analysis(cfg: DictConfig, name: str, progress: ProgressFn | None = No
     first-harmonic form of g at other angles (the structure (48) assumes)."""
     start = time.perf_counter()
     model = build(cfg.model)
-    ref = QuasiStaticReference(model, build(cfg.trajectory), float(cfg.controller.dt_reference),
-                               int(cfg.controller.elbow))
+    ref = quasi_static_reference(model, build(cfg.trajectory), float(cfg.controller.dt_reference),
+                                 int(cfg.controller.elbow))
     motion = desired_joint_motion(ref, 800)
     sec = sector_along(model, motion.t, motion.q, motion.qd, motion.qdd)
     k_t = np.abs(sec.a) + np.abs(sec.b)
