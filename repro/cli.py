@@ -40,6 +40,7 @@ from repro.report_stamp import ReportStamps
 from repro.results import Result
 from repro.runner import DoneFn, Ran, execute, execute_all
 from repro.sweep import RESULTS_POINTER, gather_interrupted, write_job_status
+from repro.table_store import TABLES, TableStore
 
 CONF_DIR = Path(__file__).resolve().parents[1] / "conf"
 
@@ -236,9 +237,14 @@ def run(cfg: DictConfig) -> int:
         job_dir.mkdir(parents=True, exist_ok=True)
         (job_dir / RESULTS_POINTER).write_text(str(Path(str(cfg.results_dir)).resolve()) + "\n")
     check_writable(cfg)  # a folder that cannot be written is bad input, found before any work
-    if cfg.paper.key == "all":
-        return run_all(cfg, task)
-    return run_paper(cfg, task).exit_code
+    # the tables runs build before they start are kept beside the cache (repro.table_store)
+    token = TABLES.set(TableStore.beside(Path(str(cfg.cache_dir))) if cfg.cache else None)
+    try:
+        if cfg.paper.key == "all":
+            return run_all(cfg, task)
+        return run_paper(cfg, task).exit_code
+    finally:
+        TABLES.reset(token)
 
 
 def _clear_progress_line() -> None:

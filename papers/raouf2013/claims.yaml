@@ -103,7 +103,7 @@
     the largest Floquet exponent log|mu|/T over both links of the periodic A_f(t) computed from the model
     along the triangle (the paper's Delta(t) -> 0 is false on a periodic motion: Delta does not decay);
     the tolerance is the sign (1e-6 1/s, far above the numerics: the exponents' sum matches the mean
-    trace of A_f(t) to 1e-8, Liouville). Frozen-time and Floquet agree here (NOTES.md, "Time-varying
+    trace of A_f(t) to 3e-13 (1e-8 with the former route), Liouville). Frozen-time and Floquet agree here (NOTES.md, "Time-varying
     internal dynamics")
 - id: alpha2_c_floquet
   figure: floquet

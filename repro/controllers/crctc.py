@@ -33,6 +33,7 @@ from repro.analysis.periodic import periodic_linear, periodic_shooting
 from repro.analysis.reference_equation import PerfectTrackingReference
 from repro.controllers.base import ContinuousLaw, ControlOutput
 from repro.models.last_call import last_call
+from repro.table_store import stored
 
 _REFERENCES = ("online", "periodic")
 
@@ -48,22 +49,29 @@ def periodic_reference_table(model: Any, trajectory: Any, solver: str = "nonline
     periodic solution of the linearised equation, the paper's eqs. (15)-(17). The orbit is tabulated on
     ``samples`` points of one period and interpolated by a periodic cubic spline of [rho, rho', rho''],
     so that the controller does not integrate at every call. Cached per (model, trajectory), which are
-    frozen dataclasses.
+    frozen dataclasses, in this process, and in the command's table store (:mod:`repro.table_store`)
+    for the other processes and commands.
     """
-    ref = PerfectTrackingReference(model, trajectory)
     period = float(trajectory.period)
-    linear = periodic_linear(ref.jacobian, ref.forcing, period, rtol=1e-7, atol=1e-9, method="RK45")
-    if solver == "linear":
-        orbit: Any = linear
-    else:
-        orbit = periodic_shooting(ref.rhs, period, linear.initial_state, rtol=1e-7, atol=1e-9,
-                                  tol=1e-6, method="RK45")
-        if not orbit.converged:
-            raise RuntimeError(f"no periodic solution of the reference equation (21): {orbit.message}")
-    t = np.linspace(0.0, period, samples)
-    g = orbit.evaluate(t)
-    table = np.column_stack([g[:, 0], g[:, 1], orbit.derivative(t)[:, 1]])
-    table[-1] = table[0]  # exact periodicity for the spline (the shooting residual is ~1e-8)
+
+    def solve() -> np.ndarray:
+        ref = PerfectTrackingReference(model, trajectory)
+        linear = periodic_linear(ref.jacobian, ref.forcing, period, rtol=1e-7, atol=1e-9, method="RK45")
+        if solver == "linear":
+            orbit: Any = linear
+        else:
+            orbit = periodic_shooting(ref.rhs, period, linear.initial_state, rtol=1e-7, atol=1e-9,
+                                      tol=1e-6, method="RK45")
+            if not orbit.converged:
+                raise RuntimeError(f"no periodic solution of the reference equation (21): {orbit.message}")
+        times = np.linspace(0.0, period, samples)
+        g = orbit.evaluate(times)
+        rows = np.column_stack([times, g[:, 0], g[:, 1], orbit.derivative(times)[:, 1]])
+        rows[-1, 1:] = rows[0, 1:]  # exact periodicity for the spline (the shooting residual is ~1e-8)
+        return rows
+
+    rows = stored("periodic_reference_table", repr((model, trajectory, solver, samples)), solve)
+    t, table = rows[:, 0], rows[:, 1:]
     return CubicSpline(t, table, bc_type="periodic")
 
 

@@ -211,6 +211,30 @@ def test_periodic_reference(periodic: DirectCRCTC) -> None:
 
 
 @pytest.mark.slow
+def test_periodic_reference_from_the_table_store_is_the_computed_one(periodic: DirectCRCTC,
+                                                                      tmp_path) -> None:  # noqa: ANN001
+    """The table kept in a table store (as a command keeps it beside its cache) gives the spline the
+    solver gives, bit for bit, without solving again (repro.table_store)."""
+    from repro.controllers.crctc import periodic_reference_table
+    from repro.table_store import TABLES, TableStore
+
+    solved = periodic.periodic_reference()
+    token = TABLES.set(TableStore.beside(tmp_path))
+    try:
+        periodic_reference_table.cache_clear()
+        written = periodic.periodic_reference()  # solved again, and stored
+        (path,) = (tmp_path / "tables").rglob("*.npy")
+        periodic_reference_table.cache_clear()
+        read = periodic.periodic_reference()
+    finally:
+        TABLES.reset(token)
+        periodic_reference_table.cache_clear()
+    for spline in (written, read):
+        assert spline.c.tobytes() == solved.c.tobytes() and spline.x.tobytes() == solved.x.tobytes()
+    assert path.stat().st_size > 801 * 4 * 8
+
+
+@pytest.mark.slow
 def test_projected_law_satisfies_all_three_equations(periodic: DirectCRCTC) -> None:
     """Eq. (25): with the flexible reference acceleration from the unactuated row, A p_r'' + h = H u holds
     in all three rows (tau[row] = 0), u differs from the least-squares (23), and the logged residual is
