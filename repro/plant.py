@@ -14,6 +14,7 @@ The defaults (no noise, no saturation, no friction) leave the plant exactly the 
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass, field
 from typing import Any, Optional
 
@@ -87,7 +88,7 @@ class PlantEffects:
         """The state [q, q'] as the controller measures it at time t (noise held over noise_dt)."""
         if self.noise_std == 0:
             return x
-        k = int(np.floor(t / self.noise_dt + 1e-9))
+        k = math.floor(t / self.noise_dt + 1e-9)
         if k not in self._table:
             rng = np.random.default_rng([int(self.noise_seed), max(k, 0)])
             self._table[k] = self.noise_std * rng.standard_normal(x.size)
@@ -98,6 +99,11 @@ class PlantEffects:
         if self._sat is None:
             return u
         return np.clip(u, -self._sat, self._sat)
+
+    @property
+    def has_friction(self) -> bool:
+        """Does the plant add Coulomb friction?"""
+        return self._fc is not None
 
     def friction(self, qd: np.ndarray) -> np.ndarray:
         """Coulomb friction forces on the coordinates, ~ coulomb sign(q')."""

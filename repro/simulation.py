@@ -66,7 +66,7 @@ class ClosedLoop:
         x = np.asarray(x, dtype=float)
         q, qd, z = self.split(x)
         qdd = self.model.accelerations(q, qd, u)
-        if self.plant is not None:
+        if self.plant is not None and self.plant.has_friction:
             qdd = qdd - np.linalg.solve(self.model.mass_matrix(q), self.plant.friction(qd))
         z_dot = self._control(t, x).z_dot if self.n_z else np.zeros(0)
         return np.concatenate([qd, qdd, z_dot])

@@ -51,7 +51,9 @@ Controller state z = [q_er, p^1, p^2, p^3, p^4] (+ [w1, w2] for weak differentia
 
 from __future__ import annotations
 
+import bisect
 import dataclasses
+import math
 from dataclasses import dataclass, field
 from typing import Any
 
@@ -167,6 +169,37 @@ def _positive_vector(name: str, values: Any, size: int, allow_zero: bool = False
     return v
 
 
+#: Taylor coefficients [f, f', f''/2, f^(3)/6] of a signal at t, as floats
+Coefficients = tuple[float, float, float, float]
+
+
+@dataclass(frozen=True)
+class _LawConstants:
+    """The law's constants as Python floats and its options as flags, formed once per controller (the
+    law reads them at every evaluation, where numpy scalars and string comparisons cost more than the
+    arithmetic)."""
+
+    p1: float  # TRUE parameters (analytical derivatives, composite prediction error)
+    p2: float
+    p3: float
+    p4: float
+    b_s: float
+    b_e: float
+    b_u: float
+    k: float
+    kr_s: float
+    kr_e: float
+    kr_u: float
+    g1: float
+    g2: float
+    g3: float
+    g4: float
+    adapt: bool
+    composite: bool
+    integral: bool
+    lambda_fixed: tuple[Coefficients, Coefficients]  # Lambda of the constant schedule, or (3.5) after t_max
+
+
 _ADAPTATIONS = ("direct", "composite", "none")
 _SCHEDULES = ("constant", "time_varying")
 _DERIVATIVES = ("analytical", "weak", "numerical")
@@ -274,15 +307,25 @@ class AdaptiveCTCRC:
             raise ValueError(f"controller.passes must be >= 3 (exact jets), got {self.passes!r}")
         if float(self.model.k) <= 0:
             raise ValueError("controller: the model's spring k must be > 0 (q_ur = q_er + .../k)")
-        if not hasattr(self.trajectory, "joint"):
+        if not hasattr(self.trajectory, "joint_rows"):
             raise ValueError("controller: the trajectory must be a joint-space one with joint(t, order) "
-                             "(e.g. trajectory=sinusoid)")
+                             "and joint_rows(t, order) (e.g. trajectory=sinusoid)")
 
         object.__setattr__(self, "n_z", 7 if self.derivatives == "weak" else 5)
         object.__setattr__(self, "_samples", {})
+        object.__setattr__(self, "_times", [])
+        mdl = self.model
+        object.__setattr__(self, "_c", _LawConstants(
+            *(float(v) for v in mdl.parameters), float(mdl.b_s), float(mdl.b_e), float(mdl.b_u),
+            float(mdl.k), *(float(v) for v in self._kr), *(float(v) for v in self._gam),
+            self.adaptation != "none", self.adaptation == "composite", self.elastic_reference == "integral",
+            tuple((float(v), 0.0, 0.0, 0.0)  # type: ignore[misc]
+                  for v in (self._lam if self.lambda_schedule == "constant" else self._lmax))))
 
     n_z: int = field(default=5, init=False)
     _samples: dict = field(init=False, repr=False, default_factory=dict)
+    _times: list = field(init=False, repr=False, default_factory=list)  # the keys of _samples, sorted
+    _c: _LawConstants = field(init=False, repr=False, compare=False)
 
     @property
     def needs_hold(self) -> bool:
@@ -292,25 +335,29 @@ class AdaptiveCTCRC:
     # --- reference gain ---------------------------------------------------------------------------
     def lambda_jets(self, t: float) -> list[Jet]:
         """Lambda_i(t) and its derivatives, per link coordinate."""
-        if self.lambda_schedule == "constant":
-            return [Jet.const(v) for v in self._lam]
+        return [Jet(*c) for c in self.lambda_coefficients(t)]
+
+    def lambda_coefficients(self, t: float) -> tuple[Coefficients, Coefficients]:
+        """The Taylor coefficients of Lambda_s(t), Lambda_e(t) (3.5) as floats (``math``: the same
+        values as numpy's, without its per-call overhead)."""
+        if self.lambda_schedule == "constant" or t > self.t_max:
+            return self._c.lambda_fixed
         tm = self.t_max
-        if t > tm:
-            return [Jet.const(v) for v in self._lmax]
-        w = 2.0 * np.pi / tm
-        jets = []
-        for lm in self._lmax:
-            s, c = np.sin(w * t), np.cos(w * t)
-            d = [lm * t / tm - lm / (2 * np.pi) * s, lm / tm * (1 - c), lm / tm * w * s,
+        w = 2.0 * math.pi / tm
+        s, c = math.sin(w * t), math.cos(w * t)
+        out = []
+        for lm in (float(v) for v in self._lmax):
+            d = [lm * t / tm - lm / (2 * math.pi) * s, lm / tm * (1 - c), lm / tm * w * s,
                  lm / tm * w * w * c]
-            jets.append(Jet.from_derivatives(d))
-        return jets
+            out.append((d[0], d[1], d[2] / 2.0, d[3] / 6.0))
+        return out[0], out[1]
 
     # --- the law -----------------------------------------------------------------------------------
     def initial_state(self, t0: float, q0: np.ndarray, qd0: np.ndarray) -> np.ndarray:
         """z(t0) = [q_er(t0) = q_ed(t0), p^(0)], and for weak differentiation the filter states at rest
         for the initial q_ur (outputs q_ur'(t0) = q_ur''(t0) = 0: the filters start in steady state)."""
         self._samples.clear()
+        self._times.clear()
         z = np.concatenate([[float(self.trajectory.joint(t0, 0)[0, 1])], self._p0])
         if self.derivatives != "weak":
             return z
@@ -338,28 +385,28 @@ class AdaptiveCTCRC:
 
         The order-0 values (q_ur, F, e, e_r, the rates p^' and the plant's q_k'') are formed in closed
         form from (q, q'): this is all that weak and numerical differentiation need, and it is the
-        first fixed-point pass of the analytical derivatives, whose remaining passes run on ``Jet``s.
+        first fixed-point pass of the analytical derivatives (``_motor_reference_derivatives``).
         All scalars are Python floats (numpy's per-call overhead would dominate)."""
-        mdl = self.model
-        p1, p2, p3, p4 = (float(v) for v in mdl.parameters)
-        b_s, b_e, b_u, k = float(mdl.b_s), float(mdl.b_e), float(mdl.b_u), float(mdl.k)
-        kr_s, kr_e, kr_u = (float(v) for v in self._kr)
-        g1, g2, g3, g4 = (float(v) for v in self._gam)
-        q0, q1, q2 = (float(v) for v in q[:3])
-        v0, v1, v2 = (float(v) for v in qd[:3])
-        z0 = float(z[0])
-        ph = [float(v) for v in z[1:5]]
-        adapt = self.adaptation != "none"
-        composite = self.adaptation == "composite"
-        integral = self.elastic_reference == "integral"
+        c = self._c
+        p1, p2, p3, p4 = c.p1, c.p2, c.p3, c.p4
+        b_s, b_e, b_u, k = c.b_s, c.b_e, c.b_u, c.k
+        kr_s, kr_e, kr_u = c.kr_s, c.kr_e, c.kr_u
+        q0, q1, q2 = q[:3].tolist()
+        v0, v1, v2 = qd[:3].tolist()
+        zl = z.tolist()
+        z0 = zl[0]
+        ph = zl[1:5]
+        adapt, composite, integral = c.adapt, c.composite, c.integral
 
-        jd = self.trajectory.joint(t, _ORDER + 1).tolist()  # rows: orders 0..4 of [q_sd, q_ed]
-        Ls, Le = self.lambda_jets(t)
+        analytical = self.derivatives == "analytical"
+        # rows: orders 0..4 of [q_sd, q_ed] (0..2 without the analytical derivatives)
+        jd = self.trajectory.joint_rows(t, _ORDER + 1 if analytical else 2)
+        Ls, Le = self.lambda_coefficients(t)
         # --- order 0 in closed form (the expressions of the jet pass below, at order 0) ---------------
         es0, es1, ee0, ee1 = jd[0][0] - q0, jd[1][0] - v0, jd[0][1] - q1, jd[1][1] - v1
-        vs0, ve0 = jd[1][0] + Ls.a0 * es0, jd[1][1] + Le.a0 * ee0  # q_r' (2.4)
-        as0 = jd[2][0] + Ls.a0 * es1 + Ls.a1 * es0  # q_r''
-        ae0 = jd[2][1] + Le.a0 * ee1 + Le.a1 * ee0
+        vs0, ve0 = jd[1][0] + Ls[0] * es0, jd[1][1] + Le[0] * ee0  # q_r' (2.4)
+        as0 = jd[2][0] + Ls[0] * es1 + Ls[1] * es0  # q_r''
+        ae0 = jd[2][1] + Le[0] * ee1 + Le[1] * ee0
         ers0, ere0, g0 = vs0 - v0, ve0 - v1, v1 * vs0 + v0 * ve0
         mu_h0 = ph[0] * q0 - ph[1]
         m_h0 = ph[0] * q0 * q0 - 2.0 * ph[1] * q0 + ph[2]
@@ -368,7 +415,7 @@ class AdaptiveCTCRC:
         u_s = ph[0] * as0 - mu_h0 * v1 * ve0 + b_s * v0 + kr_s * ers0  # (2.32)
         r0 = [(as0 - q0 * v1 * ve0) * ers0 + (q0 * q0 * ae0 + q0 * g0) * ere0,  # W_s^T e_rs + W_e^T e_re
               v1 * ve0 * ers0 + (-2.0 * q0 * ae0 - g0) * ere0, ae0 * ere0]
-        analytical = self.derivatives == "analytical"
+        rs0 = re0 = 0.0
         if composite or analytical:  # the plant's link accelerations with the TRUE parameters
             mu0 = p1 * q0 - p2
             rs0 = (u_s + mu0 * v1 * v1 - b_s * v0) / p1
@@ -381,15 +428,16 @@ class AdaptiveCTCRC:
             eps_e = ye[0] * (ph[0] - p1) + ye[1] * (ph[1] - p2) + ye[2] * (ph[2] - p3)
             r0 = [r0[0] - (ys[0] * eps_s + ye[0] * eps_e), r0[1] - (ys[1] * eps_s + ye[1] * eps_e),
                   r0[2] - ye[2] * eps_e]
-        w_dot = np.zeros(0)
+        w_dot: list[float] = []
         if analytical:
-            q_ur_d, q_ur_dd = self._motor_reference_derivatives(
-                jd, Ls, Le, (q0, q1, q2), (v0, v1, v2), z0, ph, rs0, re0, r0)
+            args = (jd, Ls, Le, (q0, q1, q2), (v0, v1, v2), z0, ph, rs0, re0, r0)
+            q_ur_d, q_ur_dd = (self._motor_reference_derivatives(*args) if self.passes == 3
+                               else self._motor_reference_derivatives_jets(*args))
         elif self.derivatives == "weak":  # (3.7)-(3.9), cascaded: y1 ~ q_ur', y2 ~ y1' ~ q_ur''
             a = self.a_weak
-            q_ur_d = weak_output(z[5], q_ur, a)
-            q_ur_dd = weak_output(z[6], q_ur_d, a)
-            w_dot = np.array([weak_rate(z[5], q_ur, a), weak_rate(z[6], q_ur_d, a)])
+            q_ur_d = weak_output(zl[5], q_ur, a)
+            q_ur_dd = weak_output(zl[6], q_ur_d, a)
+            w_dot = [weak_rate(zl[5], q_ur, a), weak_rate(zl[6], q_ur_d, a)]
         else:  # numerical: held from the last sample instant
             q_ur_d, q_ur_dd = self._held(t)
         e_ru = q_ur_d - v2
@@ -400,13 +448,14 @@ class AdaptiveCTCRC:
             if composite:  # motor row of the estimation model: Y_u = q_u'' (plant), e_pu = Y_u p~4
                 qdd_u = (u_u - b_u * v2 + k * (q1 - q2)) / p4
                 r4 -= qdd_u * qdd_u * (ph[3] - p4)
-            p_dot = [g1 * r0[0], g2 * r0[1], g3 * r0[2], g4 * r4]
-        z_dot = np.concatenate([[ve0 if integral else 0.0], p_dot, w_dot])
+            p_dot = [c.g1 * r0[0], c.g2 * r0[1], c.g3 * r0[2], c.g4 * r4]
+        z_dot = np.array([ve0 if integral else 0.0, *p_dot, *w_dot])
         out = {"u": np.array([u_s, u_u]), "z_dot": z_dot, "q_ur": q_ur, "q_ur_dot": q_ur_d,
                "q_ur_ddot": q_ur_dd, "e_s": es0, "e_e": ee0, "ed_s": es1, "ed_e": ee1,
                "e_rs": ers0, "e_re": ere0, "e_ru": e_ru, "q_er": q_er, "p_hat": np.array(ph),
-               "lambda_s": Ls.a0}
+               "lambda_s": Ls[0]}
         if lyapunov:
+            mdl = self.model
             e_r = np.array([ers0, ere0, e_ru])
             eps = np.array([0.0, q_er - q1, q_ur - q2])
             V = 0.5 * e_r @ mdl.mass_matrix(q) @ e_r + 0.5 * eps @ mdl.stiffness_matrix() @ eps
@@ -415,11 +464,143 @@ class AdaptiveCTCRC:
             out["V"] = V
         return out
 
-    def _motor_reference_derivatives(self, jd: list, Ls: Jet, Le: Jet, q: tuple, v: tuple, z0: float,
-                                     ph: list, rs0: float, re0: float, r0: list) -> tuple[float, float]:
+    def _motor_reference_derivatives(self, jd: list, Ls: Coefficients, Le: Coefficients, q: tuple,
+                                     v: tuple, z0: float, ph: list, rs0: float, re0: float,
+                                     r0: list) -> tuple[float, float]:
+        """q_ur' and q_ur'' exactly (the theoretical case) for ``passes = 3``: the two jet passes of
+        ``_motor_reference_derivatives_jets`` written out on floats, each Taylor order formed only as far
+        as the result needs it (an order of a truncated product or quotient depends on the same and
+        lower orders of its operands only). Pass 2 needs orders 1, 2 of q_ur, hence orders 0..3 of
+        q_er', 0..3 of q_k and 0..2 of p^; pass 1 supplies them as orders 0, 1 of q_k'' and of the rates
+        of p^1..p^3. Every operation, with its operands in the same order, is the one the jets perform
+        (terms that are zero there, like the order 3 of q_k in pass 1, are left out: adding an exact
+        zero changes no float), so the results are the same floats (tested)."""
+        c = self._c
+        p1, p2, p3 = c.p1, c.p2, c.p3
+        b_s, b_e, k, kr_s, kr_e = c.b_s, c.b_e, c.k, c.kr_s, c.kr_e
+        g1, g2, g3 = c.g1, c.g2, c.g3
+        q0, q1, q2 = q
+        v0, v1, v2 = v
+        ls0, ls1, ls2, _ = Ls
+        le0, le1, le2, le3 = Le
+        ph0, ph1, ph2 = ph[0], ph[1], ph[2]
+        # the desired motion: orders of q_kd and of q_kd' (Jet.from_derivatives)
+        sd0, sd1, sd2 = jd[0][0], jd[1][0], jd[2][0] / 2.0
+        ed0, ed1, ed2, ed3 = jd[0][1], jd[1][1], jd[2][1] / 2.0, jd[3][1] / 6.0
+        sv0, sv1, sv2 = jd[1][0], jd[2][0], jd[3][0] / 2.0
+        ev0, ev1, ev2, ev3 = jd[1][1], jd[2][1], jd[3][1] / 2.0, jd[4][1] / 6.0
+        # the estimates' jets p^_i = [ph_i, pa_i, pb_i] (order 3 unused)
+        if c.adapt:
+            pa0, pa1, pa2 = g1 * r0[0], g2 * r0[1], g3 * r0[2]
+        else:
+            pa0 = pa1 = pa2 = 0.0
+        pb0 = pb1 = pb2 = 0.0
+        # ---- pass 1: q_s = [q0, v0, s2], q_e = [q1, v1, e2] --------------------------------------------
+        s2, e2 = rs0 / 2.0, re0 / 2.0
+        Es0, Es1, Es2 = sd0 - q0, sd1 - v0, sd2 - s2
+        Ee0, Ee1, Ee2 = ed0 - q1, ed1 - v1, ed2 - e2
+        Vs0 = sv0 + ls0 * Es0
+        Vs1 = sv1 + (ls0 * Es1 + ls1 * Es0)
+        Vs2 = sv2 + (ls0 * Es2 + ls1 * Es1 + ls2 * Es0)
+        Ve0 = ev0 + le0 * Ee0
+        Ve1 = ev1 + (le0 * Ee1 + le1 * Ee0)
+        Ve2 = ev2 + (le0 * Ee2 + le1 * Ee1 + le2 * Ee0)
+        As0, As1 = Vs1, 2.0 * Vs2
+        Ae0, Ae1 = Ve1, 2.0 * Ve2
+        Qsv1, Qev1 = 2.0 * s2, 2.0 * e2  # orders 1 of q_s', q_e' (orders 0: v0, v1)
+        Qs2_0, Qs2_1 = q0 * q0, q0 * v0 + v0 * q0
+        QV0, QV1 = v1 * Ve0, v1 * Ve1 + Qev1 * Ve0  # q_e' q_er'
+        G0 = v1 * Vs0 + v0 * Ve0
+        G1 = (v1 * Vs1 + Qev1 * Vs0) + (v0 * Ve1 + Qsv1 * Ve0)
+        U0, U1 = ph0 * q0 - ph1, (ph0 * v0 + pa0 * q0) - pa1  # mu^
+        Ers0, Ers1 = Vs0 - v0, Vs1 - Qsv1
+        Ere0, Ere1 = Ve0 - v1, Ve1 - Qev1
+        F0 = ((ph0 * As0 - U0 * QV0) + v0 * b_s) + Ers0 * kr_s
+        F1 = (((ph0 * As1 + pa0 * As0) - (U0 * QV1 + U1 * QV0)) + Qsv1 * b_s) + Ers1 * kr_s
+        mu0, mu1 = q0 * p1 - p2, v0 * p1
+        tp2 = 2.0 * p2
+        Mee0, Mee1 = (Qs2_0 * p1 - q0 * tp2) + p3, Qs2_1 * p1 - v0 * tp2
+        Q2_0, Q2_1 = v1 * v1, v1 * Qev1 + Qev1 * v1  # q_e'^2
+        Rs0 = ((F0 + mu0 * Q2_0) - v0 * b_s) / p1
+        Rs1 = ((F1 + (mu0 * Q2_1 + mu1 * Q2_0)) - Qsv1 * b_s) / p1
+        tm0, tm1 = mu0 * 2.0, mu1 * 2.0
+        T0, T1 = tm0 * v0, tm0 * Qsv1 + tm1 * v0
+        N0 = (T0 * v1 + v1 * b_e) + (q1 - q2) * k
+        N1 = ((T0 * Qev1 + T1 * v1) + Qev1 * b_e) + (v1 - v2) * k
+        Re0 = -N0 / Mee0
+        Re1 = (-N1 - Re0 * Mee1) / Mee0
+        # regressor rows s, e (columns p1..p3) and the adaptation law for p^1..p^3
+        Ws0_0, Ws0_1 = As0 - q0 * QV0, As1 - (q0 * QV1 + v0 * QV0)
+        We0_0 = Qs2_0 * Ae0 + q0 * G0
+        We0_1 = (Qs2_0 * Ae1 + Qs2_1 * Ae0) + (q0 * G1 + v0 * G0)
+        m2_0, m2_1 = q0 * -2.0, v0 * -2.0
+        We1_0, We1_1 = m2_0 * Ae0 - G0, (m2_0 * Ae1 + m2_1 * Ae0) - G1
+        ra0 = Ws0_0 * Ers0 + We0_0 * Ere0
+        rb0 = (Ws0_0 * Ers1 + Ws0_1 * Ers0) + (We0_0 * Ere1 + We0_1 * Ere0)
+        ra1 = QV0 * Ers0 + We1_0 * Ere0
+        rb1 = (QV0 * Ers1 + QV1 * Ers0) + (We1_0 * Ere1 + We1_1 * Ere0)
+        ra2, rb2 = Ae0 * Ere0, Ae0 * Ere1 + Ae1 * Ere0
+        if c.composite:
+            Gy0 = v1 * v0 + v0 * v1
+            Gy1 = (v1 * Qsv1 + Qev1 * v0) + (v0 * Qev1 + Qsv1 * v1)
+            Ys0_0, Ys0_1 = Rs0 - q0 * Q2_0, Rs1 - (q0 * Q2_1 + v0 * Q2_0)
+            Ye0_0 = Qs2_0 * Re0 + q0 * Gy0
+            Ye0_1 = (Qs2_0 * Re1 + Qs2_1 * Re0) + (q0 * Gy1 + v0 * Gy0)
+            Ye1_0, Ye1_1 = m2_0 * Re0 - Gy0, (m2_0 * Re1 + m2_1 * Re0) - Gy1
+            d0, d1, d2 = ph0 - p1, ph1 - p2, ph2 - p3  # orders 0 of p~ (orders 1: pa0, pa1, pa2)
+            Eps0 = Ys0_0 * d0 + Q2_0 * d1
+            Eps1 = (Ys0_0 * pa0 + Ys0_1 * d0) + (Q2_0 * pa1 + Q2_1 * d1)
+            Epe0 = (Ye0_0 * d0 + Ye1_0 * d1) + Re0 * d2
+            Epe1 = ((Ye0_0 * pa0 + Ye0_1 * d0) + (Ye1_0 * pa1 + Ye1_1 * d1)) + (Re0 * pa2 + Re1 * d2)
+            ra0 = ra0 - (Ys0_0 * Eps0 + Ye0_0 * Epe0)
+            rb0 = rb0 - ((Ys0_0 * Eps1 + Ys0_1 * Eps0) + (Ye0_0 * Epe1 + Ye0_1 * Epe0))
+            ra1 = ra1 - (Q2_0 * Eps0 + Ye1_0 * Epe0)
+            rb1 = rb1 - ((Q2_0 * Eps1 + Q2_1 * Eps0) + (Ye1_0 * Epe1 + Ye1_1 * Epe0))
+            ra2 = ra2 - Re0 * Epe0
+            rb2 = rb2 - (Re0 * Epe1 + Re1 * Epe0)
+        # the new orders of q_k (the plant) and p^ (the adaptation law)
+        s2, s3, e2, e3 = Rs0 / 2.0, Rs1 / 6.0, Re0 / 2.0, Re1 / 6.0
+        if c.adapt:
+            pa0, pb0 = ra0 * g1, (rb0 * g1) / 2.0
+            pa1, pb1 = ra1 * g2, (rb1 * g2) / 2.0
+            pa2, pb2 = ra2 * g3, (rb2 * g3) / 2.0
+        # ---- pass 2: orders 1, 2 of q_ur (orders 0, 1 of the errors and of q_r' are those of pass 1) ----
+        Es2 = sd2 - s2
+        Ee2, Ee3 = ed2 - e2, ed3 - e3
+        Vs2 = sv2 + (ls0 * Es2 + ls1 * Es1 + ls2 * Es0)
+        Ve2 = ev2 + (le0 * Ee2 + le1 * Ee1 + le2 * Ee0)
+        Ve3 = ev3 + (le0 * Ee3 + le1 * Ee2 + le2 * Ee1 + le3 * Ee0)
+        Ae1, Ae2 = 2.0 * Ve2, 3.0 * Ve3
+        Qsv1, Qsv2 = 2.0 * s2, 3.0 * s3
+        Qev1, Qev2 = 2.0 * e2, 3.0 * e3
+        if c.integral:
+            Qer1, Qer2 = Ve0, Ve1 / 2.0
+        else:
+            Qer1, Qer2 = ed1, ed2
+        Qs2_2 = (q0 * s2 + v0 * v0) + s2 * q0
+        G1 = (v1 * Vs1 + Qev1 * Vs0) + (v0 * Ve1 + Qsv1 * Ve0)
+        G2 = ((v1 * Vs2 + Qev1 * Vs1) + Qev2 * Vs0) + ((v0 * Ve2 + Qsv1 * Ve1) + Qsv2 * Ve0)
+        U0 = ph0 * q0 - ph1
+        U1 = (ph0 * v0 + pa0 * q0) - pa1
+        U2 = ((ph0 * s2 + pa0 * v0) + pb0 * q0) - pb1
+        t0, t1, t2 = ph1 * 2.0, pa1 * 2.0, pb1 * 2.0
+        Mh0 = (ph0 * Qs2_0 - t0 * q0) + ph2
+        Mh1 = ((ph0 * Qs2_1 + pa0 * Qs2_0) - (t0 * v0 + t1 * q0)) + pa2
+        Mh2 = (((ph0 * Qs2_2 + pa0 * Qs2_1) + pb0 * Qs2_0) - ((t0 * s2 + t1 * v0) + t2 * q0)) + pb2
+        Ere1, Ere2 = Ve1 - Qev1, Ve2 - Qev2
+        In1 = (((Mh0 * Ae1 + Mh1 * Ae0) + (U0 * G1 + U1 * G0)) + Qev1 * b_e) + Ere1 * kr_e
+        In2 = ((((Mh0 * Ae2 + Mh1 * Ae1) + Mh2 * Ae0) + ((U0 * G2 + U1 * G1) + U2 * G0)) + Qev2 * b_e) \
+            + Ere2 * kr_e
+        return Qer1 + In1 / k, 2.0 * (Qer2 + In2 / k)
+
+    def _motor_reference_derivatives_jets(self, jd: list, Ls: Coefficients, Le: Coefficients, q: tuple,
+                                          v: tuple, z0: float, ph: list, rs0: float, re0: float,
+                                          r0: list) -> tuple[float, float]:
         """q_ur' and q_ur'' exactly (the theoretical case): fixed-point passes 2.. over the Taylor jets,
         started from the closed-form order 0 (pass 1: the plant's q_k'' = rs0, re0 and the rates r0 of
-        p^1..p^3). The last pass stops once q_ur is formed."""
+        p^1..p^3). The last pass stops once q_ur is formed. The general route, for any ``passes``
+        (``_motor_reference_derivatives`` is the same for ``passes = 3`` on floats)."""
+        Ls, Le = Jet(*Ls), Jet(*Le)
         mdl = self.model
         p1, p2, p3 = float(mdl.p1), float(mdl.p2), float(mdl.p3)
         b_s, b_e, k = float(mdl.b_s), float(mdl.b_e), float(mdl.k)
@@ -490,9 +671,10 @@ class AdaptiveCTCRC:
             return
         q_ur = float(self._solve(t, np.asarray(q, float), np.asarray(qd, float), np.asarray(z, float))
                      ["q_ur"])
-        times = sorted(self._samples)
+        times = self._times
         if not times:
             self._samples[t] = (q_ur, 0.0, 0.0)
+            times.append(t)
             return
         h = t - times[-1]
         hist = [self._samples[s][0] for s in times[-3:]]
@@ -505,6 +687,7 @@ class AdaptiveCTCRC:
             d1 = filtered_update(old[1], q_ur, old[0], self.a_filter, h)
             d2 = filtered_update(old[2], d1, old[1], self.a_filter, h)
         self._samples[t] = (q_ur, d1, d2)
+        bisect.insort(times, t)  # (an append: the samples come in time order)
 
     def _held(self, t: float) -> tuple[float, float]:
         """(q_ur', q_ur'') of the last sample at or before t (0 before the first sample)."""

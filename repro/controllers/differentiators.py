@@ -17,6 +17,7 @@ Three ways to obtain q_ur' and q_ur'' without the analytical (true-parameter) de
 
 from __future__ import annotations
 
+from functools import lru_cache
 from math import factorial
 from typing import Sequence
 
@@ -83,7 +84,16 @@ def backward_difference(history: Sequence[float], h: float, k: int) -> float:
     f = np.asarray(history, dtype=float)[-m:]
     if f.size < m:
         raise ValueError(f"the O(h^2) difference of order {k} needs {m} samples, got {f.size}")
-    return float(lagrange_weights(h * np.arange(-(m - 1), 1), 0.0, k) @ f)
+    return float(_backward_weights(float(h), k) @ f)
+
+
+@lru_cache(maxsize=64)
+def _backward_weights(h: float, k: int) -> np.ndarray:
+    """The weights of (C.7) for the step h, kept per (h, k): a sampled controller asks for the same few
+    steps at every sample (read-only: the cache shares them)."""
+    w = lagrange_weights(h * np.arange(-(k + 1), 1), 0.0, k)
+    w.setflags(write=False)
+    return w
 
 
 __all__ = ["backward_difference", "filtered_coefficients", "filtered_update", "lagrange_weights",

@@ -138,9 +138,9 @@ class RTRobot(MechanicalModel):
         q_s'' = (F + mu q_e'^2 - b_s q_s') / p1,
         q_e'' = -(2 mu q_s' q_e' + b_e q_e' + k (q_e - q_u)) / M_ee,
         q_u'' = (M - b_u q_u' + k (q_e - q_u)) / p4."""
-        qs, qe, qu = (float(v) for v in np.asarray(q, dtype=float)[:3])
-        vs, ve, vu = (float(v) for v in np.asarray(qd, dtype=float)[:3])
-        f, m = (float(v) for v in np.asarray(u, dtype=float)[:2])
+        qs, qe, qu = np.asarray(q, dtype=float)[:3].tolist()
+        vs, ve, vu = np.asarray(qd, dtype=float)[:3].tolist()
+        f, m = np.asarray(u, dtype=float)[:2].tolist()
         mu = self.p1 * qs - self.p2
         m_ee = self.p1 * qs * qs - 2.0 * self.p2 * qs + self.p3
         spring = self.k * (qe - qu)

@@ -11,6 +11,7 @@ e_x, e_y of ``repro.experiments.signals_frame`` (which compares ``model.output(q
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
 
 import numpy as np
@@ -18,9 +19,11 @@ import numpy as np
 from repro.models.base import require_positive
 
 
-def _sin_derivatives(amp: float, w: float, t: float, order: int) -> np.ndarray:
-    """d^i/dt^i of amp sin(w t), i = 0..order."""
-    return np.array([amp * w**i * np.sin(w * t + i * np.pi / 2.0) for i in range(order + 1)])
+def _sin_derivatives(amp: float, w: float, t: float, order: int) -> list[float]:
+    """d^i/dt^i of amp sin(w t), i = 0..order (``math.sin``: the controller asks for them at every
+    evaluation, and numpy's per-call overhead on scalars dominated)."""
+    wt = w * t
+    return [amp * w**i * math.sin(wt + i * math.pi / 2.0) for i in range(order + 1)]
 
 
 @dataclass(frozen=True)
@@ -50,11 +53,15 @@ class Sinusoid:
 
     def joint(self, t: float, order: int = 2) -> np.ndarray:
         """(order + 1, 2): row i is d^i/dt^i [q_sd, q_ed] at t."""
+        return np.array(self.joint_rows(t, order))
+
+    def joint_rows(self, t: float, order: int = 2) -> list[list[float]]:
+        """``joint(t, order)`` as nested lists of floats (row i: d^i/dt^i [q_sd, q_ed])."""
         s = _sin_derivatives(self.A_s, self.w_s, t, order)
         e = _sin_derivatives(self.A_e, self.w_e, t, order)
         s[0] += self.offset_s
         e[0] += self.offset_e
-        return np.column_stack([s, e])
+        return [[a, b] for a, b in zip(s, e)]
 
     def __call__(self, t: float) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
         """Desired output [x, y] = q_sd [cos q_ed, sin q_ed] with its velocity and acceleration."""

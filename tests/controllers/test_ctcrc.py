@@ -290,3 +290,69 @@ def test_lyapunov_equality_with_a_parameter_error(adaptation):
         assert abs(rate(0.0, y0[:-1]) - float(np.array([s0["e_rs"], s0["e_re"], s0["e_ru"]]) @ (
             kr * np.array([s0["e_rs"], s0["e_re"], s0["e_ru"]])))) > 1e-3
     np.testing.assert_allclose(V - V[0], -dissipated, rtol=0, atol=1e-5 * V[0])
+
+
+@pytest.mark.parametrize("k", [10.0, 1.0e4])
+def test_written_out_passes_equal_the_jet_passes(k):
+    """The analytical q_ur', q_ur'' of the three passes written out on floats (the route every
+    ``passes = 3`` run takes) against the same passes on ``Jet``s (the general route, ``passes > 3``):
+    the same floats (rtol 0), at random states far from the trajectory, for every adaptation law,
+    Lambda schedule (inside and after t_max) and elastic reference."""
+    rng = np.random.default_rng(20)
+    m = RTRobot(k=k)
+    for adaptation in ("direct", "composite", "none"):
+        for schedule in ("constant", "time_varying"):
+            for elastic in ("integral", "desired"):
+                c = AdaptiveCTCRC(m, Sinusoid(), adaptation=adaptation, lambda_schedule=schedule,
+                                  elastic_reference=elastic)
+                for t in (float(rng.uniform(0.0, 10.0)), 13.0):
+                    q, qd = rng.normal(size=3), rng.normal(size=3)
+                    z = np.concatenate([[rng.normal()], rng.uniform(-1.0, 5.0, size=4)])
+                    out = c._solve(t, q, qd, z)
+                    jd = c.trajectory.joint_rows(t, 4)
+                    Ls, Le = c.lambda_coefficients(t)
+                    p1, p2, p3 = m.p1, m.p2, m.p3
+                    u_s = out["u"][0]
+                    mu0 = p1 * q[0] - p2
+                    rs0 = (u_s + mu0 * qd[1] ** 2 - m.b_s * qd[0]) / p1
+                    re0 = -(2.0 * mu0 * qd[0] * qd[1] + m.b_e * qd[1] + k * (q[1] - q[2])) / (
+                        p1 * q[0] ** 2 - 2.0 * p2 * q[0] + p3)
+                    r0 = [float(v) for v in rng.normal(size=3)]
+                    args = (jd, Ls, Le, tuple(q.tolist()), tuple(qd.tolist()), float(z[0]),
+                            z[1:5].tolist(), float(rs0), float(re0), r0)
+                    fast = c._motor_reference_derivatives(*args)
+                    jets = c._motor_reference_derivatives_jets(*args)
+                    np.testing.assert_allclose(fast, jets, rtol=0, atol=0)
+                    assert all(np.isfinite(fast))
+
+
+def test_passes_beyond_three_take_the_jet_route():
+    """passes = 4 runs the general jet route (one more fixed-point pass): the same derivatives to
+    rounding, the three passes being exact already."""
+    rng = np.random.default_rng(21)
+    m = RTRobot()
+    c3 = AdaptiveCTCRC(m, Sinusoid(), adaptation="composite")
+    c4 = dataclasses.replace(c3, passes=4)
+    q, qd = rng.normal(size=3), rng.normal(size=3)
+    z = np.concatenate([[0.2], rng.uniform(1.0, 5.0, size=4)])
+    a, b = c3._solve(1.3, q, qd, z), c4._solve(1.3, q, qd, z)
+    np.testing.assert_allclose([a["q_ur_dot"], a["q_ur_ddot"]], [b["q_ur_dot"], b["q_ur_ddot"]],
+                               rtol=1e-12, atol=1e-12)
+
+
+def test_numerical_samples_kept_in_time_order():
+    """The sampled Lagrange differentiation keeps the instants of its samples in a sorted list beside
+    them; a repeated instant is ignored and one before the newest is refused (a negative step)."""
+    m = RTRobot()
+    c = AdaptiveCTCRC(m, Sinusoid(), derivatives="numerical", adaptation="none", p0=tuple(m.parameters))
+    q0, qd0 = c.desired_state(0.0)
+    z0 = c.initial_state(0.0, q0, qd0)
+    for t in (0.0, 0.01, 0.02, 0.02, 0.03):
+        q, qd = c.desired_state(t)
+        c.sample(t, q, qd, z0)
+    assert c._times == [0.0, 0.01, 0.02, 0.03] == list(c._samples)
+    with pytest.raises(ValueError, match="step h"):
+        c.sample(0.015, q0, qd0, z0)
+    assert c._times == [0.0, 0.01, 0.02, 0.03] == list(c._samples)
+    c.initial_state(0.0, q0, qd0)
+    assert c._times == [] and not c._samples

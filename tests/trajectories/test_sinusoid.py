@@ -35,3 +35,16 @@ def test_bad_values_name_the_key():
         Sinusoid(w_s=-1.0)
     with pytest.raises(ValueError, match="trajectory.offset_e"):
         Sinusoid(offset_e=float("nan"))
+
+
+def test_joint_rows_are_the_joint_array():
+    """joint_rows (lists of floats, the controller's fast route) and joint (an array) hold the same floats,
+    equal to numpy's sin of the phase-shifted argument."""
+    tr = Sinusoid(A_s=0.5, w_s=0.7, offset_s=1.0, A_e=0.5, w_e=0.7, offset_e=0.1)
+    for t in (0.0, 0.37, np.float64(12.5)):
+        rows = tr.joint_rows(t, 4)
+        np.testing.assert_array_equal(np.array(rows), tr.joint(t, 4))
+        by_numpy = [0.5 * 0.7**i * np.sin(0.7 * t + i * np.pi / 2.0) for i in range(5)]
+        by_numpy[0] += 1.0
+        np.testing.assert_allclose([r[0] for r in rows], by_numpy, rtol=1e-15, atol=1e-16)
+        assert all(isinstance(v, float) for row in rows for v in row)
