@@ -198,6 +198,8 @@ class _LawConstants:
     composite: bool
     integral: bool
     lambda_fixed: tuple[Coefficients, Coefficients]  # Lambda of the constant schedule, or (3.5) after t_max
+    stiffness: np.ndarray  # the model's K (3 x 3), for the Lyapunov function
+    parameters: np.ndarray  # the TRUE p, for the Lyapunov function
 
 
 _ADAPTATIONS = ("direct", "composite", "none")
@@ -320,7 +322,8 @@ class AdaptiveCTCRC:
             float(mdl.k), *(float(v) for v in self._kr), *(float(v) for v in self._gam),
             self.adaptation != "none", self.adaptation == "composite", self.elastic_reference == "integral",
             tuple((float(v), 0.0, 0.0, 0.0)  # type: ignore[misc]
-                  for v in (self._lam if self.lambda_schedule == "constant" else self._lmax))))
+                  for v in (self._lam if self.lambda_schedule == "constant" else self._lmax)),
+            mdl.stiffness_matrix(), mdl.parameters))
 
     n_z: int = field(default=5, init=False)
     _samples: dict = field(init=False, repr=False, default_factory=dict)
@@ -455,12 +458,11 @@ class AdaptiveCTCRC:
                "e_rs": ers0, "e_re": ere0, "e_ru": e_ru, "q_er": q_er, "p_hat": np.array(ph),
                "lambda_s": Ls[0]}
         if lyapunov:
-            mdl = self.model
             e_r = np.array([ers0, ere0, e_ru])
             eps = np.array([0.0, q_er - q1, q_ur - q2])
-            V = 0.5 * e_r @ mdl.mass_matrix(q) @ e_r + 0.5 * eps @ mdl.stiffness_matrix() @ eps
+            V = 0.5 * e_r @ self.model.mass_matrix(q) @ e_r + 0.5 * eps @ c.stiffness @ eps
             if adapt:
-                V += 0.5 * float(np.sum((np.array(ph) - mdl.parameters) ** 2 / self._gam))
+                V += 0.5 * float(np.sum((np.array(ph) - c.parameters) ** 2 / self._gam))
             out["V"] = V
         return out
 

@@ -13,17 +13,24 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
+from functools import lru_cache
 
 import numpy as np
 
 from repro.models.base import require_positive
 
 
+@lru_cache(maxsize=64)
+def _sin_coefficients(amp: float, w: float, order: int) -> tuple[tuple[float, float], ...]:
+    """(amp w^i, i pi/2), i = 0..order: d^i/dt^i amp sin(w t) = amp w^i sin(w t + i pi/2)."""
+    return tuple((amp * w**i, i * math.pi / 2.0) for i in range(order + 1))
+
+
 def _sin_derivatives(amp: float, w: float, t: float, order: int) -> list[float]:
     """d^i/dt^i of amp sin(w t), i = 0..order (``math.sin``: the controller asks for them at every
     evaluation, and numpy's per-call overhead on scalars dominated)."""
     wt = w * t
-    return [amp * w**i * math.sin(wt + i * math.pi / 2.0) for i in range(order + 1)]
+    return [c * math.sin(wt + phase) for c, phase in _sin_coefficients(amp, w, order)]
 
 
 @dataclass(frozen=True)
@@ -65,9 +72,8 @@ class Sinusoid:
 
     def __call__(self, t: float) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
         """Desired output [x, y] = q_sd [cos q_ed, sin q_ed] with its velocity and acceleration."""
-        j = self.joint(t, 2)
-        (r, th), (rd, thd), (rdd, thdd) = j[0], j[1], j[2]
-        c, s = np.cos(th), np.sin(th)
+        (r, th), (rd, thd), (rdd, thdd) = self.joint_rows(t, 2)
+        c, s = math.cos(th), math.sin(th)
         pos = np.array([r * c, r * s])
         vel = np.array([rd * c - r * s * thd, rd * s + r * c * thd])
         acc = np.array([rdd * c - 2 * rd * s * thd - r * c * thd**2 - r * s * thdd,
