@@ -10,6 +10,10 @@ checkout to measure (PYTHONPATH), e.g. once on main and once on a branch, with t
 
 Writes ``benchmarks/runs_<key>_<label>.json`` (per run: id, CPU and wall seconds, simulated seconds,
 evaluations of the dynamics, status) and prints a table, slowest first.
+
+    python benchmarks/runs_cpu.py tenbult1993 --compare before after
+
+writes ``benchmarks/runs_<key>_<before>_<after>.md``: the two files' runs side by side with the ratio.
 """
 
 from __future__ import annotations
@@ -39,7 +43,11 @@ def main() -> None:
     parser.add_argument("paper")
     parser.add_argument("--only", nargs="*", default=None, help="run ids to time (default: every run)")
     parser.add_argument("--label", default="now", help="suffix of the JSON file (e.g. before, after)")
+    parser.add_argument("--compare", nargs=2, metavar=("BEFORE", "AFTER"), help="labels of two JSON files")
     args = parser.parse_args()
+    if args.compare:
+        compare(args.paper, *args.compare)
+        return
     register()
     if GlobalHydra.instance().is_initialized():
         GlobalHydra.instance().clear()
@@ -71,6 +79,28 @@ def main() -> None:
     for r in sorted(rows, key=lambda r: -r["cpu_s"]):
         print(f"| {r['run']} | {r['cpu_s']:.2f} | {r['wall_s']:.2f} | {r['sim_s']:g} | {r['evaluations']} |")
     print(f"\ntotal CPU {out['total_cpu_s']} s over {len(rows)} runs; wrote {path}")
+
+
+def compare(paper: str, before: str, after: str) -> None:
+    """The runs of two benchmark files side by side (CPU seconds and their ratio), slowest first."""
+    a, b = (json.loads((ROOT / "benchmarks" / f"runs_{paper}_{x}.json").read_text()) for x in (before, after))
+    new = {r["run"]: r for r in b["runs"]}
+    lines = [f"# {paper}: CPU per run, {before} ({a['date']}) against {after} ({b['date']})", "",
+             "`python benchmarks/runs_cpu.py` (process CPU of each run, computed once, cache off; figures and "
+             "reports not drawn).", "",
+             f"| run | evaluations | {before} CPU [s] | {after} CPU [s] | speed-up |", "|---|---|---|---|---|"]
+    for r in sorted(a["runs"], key=lambda r: -r["cpu_s"]):
+        n = new.get(r["run"])
+        if n is None:
+            continue
+        ratio = r["cpu_s"] / n["cpu_s"] if n["cpu_s"] > 0 else float("nan")
+        lines.append(f"| {r['run']} | {r['evaluations']} | {r['cpu_s']:.2f} | {n['cpu_s']:.2f} | {ratio:.1f}x |")
+    ta = sum(r["cpu_s"] for r in a["runs"] if r["run"] in new)
+    tb = sum(new[r["run"]]["cpu_s"] for r in a["runs"] if r["run"] in new)
+    lines += ["", f"total: {ta:.1f} s -> {tb:.1f} s CPU ({ta / tb:.1f}x) over {len(new)} runs"]
+    path = ROOT / "benchmarks" / f"runs_{paper}_{before}_{after}.md"
+    path.write_text("\n".join(lines) + "\n")
+    print("\n".join(lines))
 
 
 if __name__ == "__main__":

@@ -38,11 +38,13 @@ class ClosedLoop:
         n = self.n
         return x[:n], x[n:2 * n], x[2 * n:]
 
-    def _control(self, t: float, x: np.ndarray) -> ControlOutput:
+    def _control(self, t: float, x: np.ndarray, seen: np.ndarray | None = None) -> ControlOutput:
+        """The controller at (t, x), once per distinct point; ``seen`` is ``measured(t, x)`` when the
+        caller has it."""
         key = x.tobytes()
         if self._last is not None and self._last[0] == t and self._last[1] == key:
             return self._last[2]
-        q, qd, z = self.split(self.measured(t, x))
+        q, qd, z = self.split(self.measured(t, x) if seen is None else seen)
         out = self.controller.evaluate(t, q, qd, z)
         self._last = (t, key, out)
         return out
@@ -57,8 +59,9 @@ class ClosedLoop:
     def control(self, t: float, x: np.ndarray) -> np.ndarray:
         """The controller's input at (t, x) (saturated by the plant, if it saturates)."""
         x = np.asarray(x, dtype=float)
-        self.controller.sample(t, *self.split(self.measured(t, x)))
-        u = self._control(t, x).u
+        seen = self.measured(t, x)
+        self.controller.sample(t, *self.split(seen))
+        u = self._control(t, x, seen).u
         return u if self.plant is None else self.plant.applied(u)
 
     def dynamics(self, t: float, x: np.ndarray, u: np.ndarray) -> np.ndarray:

@@ -382,9 +382,9 @@ class AdaptiveCTCRC:
         return q, qd
 
     def _solve(self, t: float, q: np.ndarray, qd: np.ndarray, z: np.ndarray,
-               lyapunov: bool = False) -> dict[str, Any]:
+               lyapunov: bool = False, full: bool = True) -> dict[str, Any]:
         """The law at (t, q, q', z): inputs, z', the motor reference and its derivatives, the errors
-        (and the Lyapunov function V (2.12) if ``lyapunov``).
+        (and the Lyapunov function V (2.12) if ``lyapunov``); only the inputs and z' unless ``full``.
 
         The order-0 values (q_ur, F, e, e_r, the rates p^' and the plant's q_k'') are formed in closed
         form from (q, q'): this is all that weak and numerical differentiation need, and it is the
@@ -453,6 +453,8 @@ class AdaptiveCTCRC:
                 r4 -= qdd_u * qdd_u * (ph[3] - p4)
             p_dot = [c.g1 * r0[0], c.g2 * r0[1], c.g3 * r0[2], c.g4 * r4]
         z_dot = np.array([ve0 if integral else 0.0, *p_dot, *w_dot])
+        if not full:
+            return {"u": np.array([u_s, u_u]), "z_dot": z_dot}
         out = {"u": np.array([u_s, u_u]), "z_dot": z_dot, "q_ur": q_ur, "q_ur_dot": q_ur_d,
                "q_ur_ddot": q_ur_dd, "e_s": es0, "e_e": ee0, "ed_s": es1, "ed_e": ee1,
                "e_rs": ers0, "e_re": ere0, "e_ru": e_ru, "q_er": q_er, "p_hat": np.array(ph),
@@ -702,7 +704,7 @@ class AdaptiveCTCRC:
 
     def evaluate(self, t: float, q: np.ndarray, qd: np.ndarray, z: np.ndarray) -> ControlOutput:
         """Inputs [F, M] and z' = [q_er', p^']."""
-        out = self._solve(t, np.asarray(q, float), np.asarray(qd, float), np.asarray(z, float))
+        out = self._solve(t, np.asarray(q, float), np.asarray(qd, float), np.asarray(z, float), full=False)
         return ControlOutput(out["u"], out["z_dot"])
 
     def signals(self, t: float, q: np.ndarray, qd: np.ndarray, z: np.ndarray) -> dict[str, float]:
