@@ -317,12 +317,12 @@ class AdaptiveCTCRC:
         object.__setattr__(self, "_samples", {})
         object.__setattr__(self, "_times", [])
         mdl = self.model
+        lam = self._lam if self.lambda_schedule == "constant" else self._lmax
         object.__setattr__(self, "_c", _LawConstants(
             *(float(v) for v in mdl.parameters), float(mdl.b_s), float(mdl.b_e), float(mdl.b_u),
             float(mdl.k), *(float(v) for v in self._kr), *(float(v) for v in self._gam),
             self.adaptation != "none", self.adaptation == "composite", self.elastic_reference == "integral",
-            tuple((float(v), 0.0, 0.0, 0.0)  # type: ignore[misc]
-                  for v in (self._lam if self.lambda_schedule == "constant" else self._lmax)),
+            ((float(lam[0]), 0.0, 0.0, 0.0), (float(lam[1]), 0.0, 0.0, 0.0)),
             mdl.stiffness_matrix(), mdl.parameters))
 
     n_z: int = field(default=5, init=False)
