@@ -21,16 +21,10 @@ from repro.models.base import require_positive
 
 
 @lru_cache(maxsize=64)
-def _sin_coefficients(amp: float, w: float, order: int) -> tuple[tuple[float, float], ...]:
-    """(amp w^i, i pi/2), i = 0..order: d^i/dt^i amp sin(w t) = amp w^i sin(w t + i pi/2)."""
-    return tuple((amp * w**i, i * math.pi / 2.0) for i in range(order + 1))
-
-
-def _sin_derivatives(amp: float, w: float, t: float, order: int) -> list[float]:
-    """d^i/dt^i of amp sin(w t), i = 0..order (``math.sin``: the controller asks for them at every
-    evaluation, and numpy's per-call overhead on scalars dominated)."""
-    wt = w * t
-    return [c * math.sin(wt + phase) for c, phase in _sin_coefficients(amp, w, order)]
+def _sin_coefficients(A_s: float, w_s: float, A_e: float, w_e: float,
+                      order: int) -> tuple[tuple[float, float, float, float], ...]:
+    """(A_s w_s^i, i pi/2, A_e w_e^i, i pi/2), i = 0..order: d^i/dt^i A sin(w t) = A w^i sin(w t + i pi/2)."""
+    return tuple((A_s * w_s**i, i * math.pi / 2.0, A_e * w_e**i, i * math.pi / 2.0) for i in range(order + 1))
 
 
 @dataclass(frozen=True)
@@ -63,12 +57,15 @@ class Sinusoid:
         return np.array(self.joint_rows(t, order))
 
     def joint_rows(self, t: float, order: int = 2) -> list[list[float]]:
-        """``joint(t, order)`` as nested lists of floats (row i: d^i/dt^i [q_sd, q_ed])."""
-        s = _sin_derivatives(self.A_s, self.w_s, t, order)
-        e = _sin_derivatives(self.A_e, self.w_e, t, order)
-        s[0] += self.offset_s
-        e[0] += self.offset_e
-        return [[a, b] for a, b in zip(s, e)]
+        """``joint(t, order)`` as nested lists of floats (row i: d^i/dt^i [q_sd, q_ed]), by ``math.sin``:
+        the controller asks for them at every evaluation, where numpy's per-call overhead on scalars
+        dominated."""
+        ws, we = self.w_s * t, self.w_e * t
+        rows = [[a * math.sin(ws + pa), b * math.sin(we + pb)]
+                for a, pa, b, pb in _sin_coefficients(self.A_s, self.w_s, self.A_e, self.w_e, order)]
+        rows[0][0] += self.offset_s
+        rows[0][1] += self.offset_e
+        return rows
 
     def __call__(self, t: float) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
         """Desired output [x, y] = q_sd [cos q_ed, sin q_ed] with its velocity and acceleration."""
