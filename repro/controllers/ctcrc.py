@@ -64,16 +64,17 @@ from repro.controllers.differentiators import (backward_difference, filtered_upd
                                                weak_output, weak_rate)
 
 _ORDER = 3  # jets carry orders 0..3: q_ur'' needs the third derivatives of q_r' and q_k (q_kd^(4) via q_kd')
-_FACT = (1.0, 1.0, 2.0, 6.0)  # i!, i = 0.._ORDER
 
 
 class Jet:
     """A truncated Taylor polynomial in t: ``c[i] = f^(i)(t) / i!``, i = 0.._ORDER (= 3).
 
-    The four coefficients are plain floats and every operation is written out (no numpy): the controller
-    evaluates a few hundred jet operations per call, where numpy's per-call overhead on 4-vectors
-    dominated the run time. Products and quotients are truncated at order 3, so each output order is
-    exact given the same orders of the operands (tested against numpy's polynomial arithmetic).
+    The four coefficients are plain floats and every operation is written out (no numpy). Products and
+    quotients are truncated at order 3, so each output order is exact given the same orders of the
+    operands (tested against numpy's polynomial arithmetic). The jets carry the general route of the
+    analytical derivatives (``passes > 3``) and the reference of the default one: for ``passes = 3`` the
+    same operations are written out on floats (``AdaptiveCTCRC._motor_reference_derivatives``), since
+    creating some 130 jets per evaluation cost more than their arithmetic.
     """
 
     __slots__ = ("a0", "a1", "a2", "a3")
@@ -85,10 +86,6 @@ class Jet:
     def c(self) -> np.ndarray:
         """The coefficients [f, f', f''/2, f'''/6]."""
         return np.array([self.a0, self.a1, self.a2, self.a3])
-
-    @staticmethod
-    def const(v: float) -> Jet:
-        return Jet(float(v))
 
     @staticmethod
     def from_derivatives(d: Any) -> Jet:
