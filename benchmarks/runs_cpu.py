@@ -87,7 +87,8 @@ def compare(paper: str, before: str, after: str) -> None:
     new = {r["run"]: r for r in b["runs"]}
     lines = [f"# {paper}: CPU per run, {before} ({a['date']}) against {after} ({b['date']})", "",
              "`python benchmarks/runs_cpu.py` (process CPU of each run, computed once, cache off; figures and "
-             "reports not drawn).", "",
+             f"reports not drawn). Load average at the end: {a['machine']['load_at_end']:.1f} ({before}), "
+             f"{b['machine']['load_at_end']:.1f} ({after}) on {b['machine']['cores']} cores.", "",
              f"| run | evaluations | {before} CPU [s] | {after} CPU [s] | speed-up |", "|---|---|---|---|---|"]
     for r in sorted(a["runs"], key=lambda r: -r["cpu_s"]):
         n = new.get(r["run"])
