@@ -11,16 +11,20 @@ e_x, e_y of ``repro.experiments.signals_frame`` (which compares ``model.output(q
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
+from functools import lru_cache
 
 import numpy as np
 
 from repro.models.base import require_positive
 
 
-def _sin_derivatives(amp: float, w: float, t: float, order: int) -> np.ndarray:
-    """d^i/dt^i of amp sin(w t), i = 0..order."""
-    return np.array([amp * w**i * np.sin(w * t + i * np.pi / 2.0) for i in range(order + 1)])
+@lru_cache(maxsize=64)
+def _sin_coefficients(A_s: float, w_s: float, A_e: float, w_e: float,
+                      order: int) -> tuple[tuple[float, float, float, float], ...]:
+    """(A_s w_s^i, i pi/2, A_e w_e^i, i pi/2), i = 0..order: d^i/dt^i A sin(w t) = A w^i sin(w t + i pi/2)."""
+    return tuple((A_s * w_s**i, i * math.pi / 2.0, A_e * w_e**i, i * math.pi / 2.0) for i in range(order + 1))
 
 
 @dataclass(frozen=True)
@@ -50,17 +54,23 @@ class Sinusoid:
 
     def joint(self, t: float, order: int = 2) -> np.ndarray:
         """(order + 1, 2): row i is d^i/dt^i [q_sd, q_ed] at t."""
-        s = _sin_derivatives(self.A_s, self.w_s, t, order)
-        e = _sin_derivatives(self.A_e, self.w_e, t, order)
-        s[0] += self.offset_s
-        e[0] += self.offset_e
-        return np.column_stack([s, e])
+        return np.array(self.joint_rows(t, order))
+
+    def joint_rows(self, t: float, order: int = 2) -> list[list[float]]:
+        """``joint(t, order)`` as nested lists of floats (row i: d^i/dt^i [q_sd, q_ed]), by ``math.sin``:
+        the controller asks for them at every evaluation, where numpy's per-call overhead on scalars
+        dominated."""
+        ws, we = self.w_s * t, self.w_e * t
+        rows = [[a * math.sin(ws + pa), b * math.sin(we + pb)]
+                for a, pa, b, pb in _sin_coefficients(self.A_s, self.w_s, self.A_e, self.w_e, order)]
+        rows[0][0] += self.offset_s
+        rows[0][1] += self.offset_e
+        return rows
 
     def __call__(self, t: float) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
         """Desired output [x, y] = q_sd [cos q_ed, sin q_ed] with its velocity and acceleration."""
-        j = self.joint(t, 2)
-        (r, th), (rd, thd), (rdd, thdd) = j[0], j[1], j[2]
-        c, s = np.cos(th), np.sin(th)
+        (r, th), (rd, thd), (rdd, thdd) = self.joint_rows(t, 2)
+        c, s = math.cos(th), math.sin(th)
         pos = np.array([r * c, r * s])
         vel = np.array([rd * c - r * s * thd, rd * s + r * c * thd])
         acc = np.array([rdd * c - 2 * rd * s * thd - r * c * thd**2 - r * s * thdd,
