@@ -28,7 +28,7 @@ from hydra.types import RunMode
 from omegaconf import DictConfig, OmegaConf, open_dict
 from omegaconf.errors import OmegaConfBaseException
 
-from repro import report
+from repro import report, table_store
 from repro.cache import ResultCache
 from repro.config.schema import register
 from repro.errors import EXIT_BAD_INPUT, EXIT_INTERNAL, EXIT_INTERRUPTED, EXIT_OK, UserError, describe
@@ -40,7 +40,6 @@ from repro.report_stamp import ReportStamps
 from repro.results import Result
 from repro.runner import DoneFn, Ran, execute, execute_all
 from repro.sweep import RESULTS_POINTER, gather_interrupted, write_job_status
-from repro.table_store import TABLES, TableStore
 
 CONF_DIR = Path(__file__).resolve().parents[1] / "conf"
 
@@ -238,13 +237,12 @@ def run(cfg: DictConfig) -> int:
         (job_dir / RESULTS_POINTER).write_text(str(Path(str(cfg.results_dir)).resolve()) + "\n")
     check_writable(cfg)  # a folder that cannot be written is bad input, found before any work
     # the tables runs build before they start are kept beside the cache (repro.table_store)
-    token = TABLES.set(TableStore.beside(Path(str(cfg.cache_dir))) if cfg.cache else None)
-    try:
+    # (through the module: ``python -m repro.cli`` makes this module __main__, whose globals a sweep's
+    # launcher pickles by value, and a ContextVar does not pickle)
+    with table_store.using(table_store.TableStore.beside(Path(str(cfg.cache_dir))) if cfg.cache else None):
         if cfg.paper.key == "all":
             return run_all(cfg, task)
         return run_paper(cfg, task).exit_code
-    finally:
-        TABLES.reset(token)
 
 
 def _clear_progress_line() -> None:

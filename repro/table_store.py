@@ -19,10 +19,11 @@ import hashlib
 import io
 import os
 import tempfile
+from contextlib import contextmanager
 from contextvars import ContextVar
 from dataclasses import dataclass
 from pathlib import Path
-from typing import Callable
+from typing import Callable, Iterator
 
 import numpy as np
 
@@ -79,6 +80,16 @@ class TableStore:
 
 #: the store of the running command (None: every table is computed)
 TABLES: ContextVar[TableStore | None] = ContextVar("TABLES", default=None)
+
+
+@contextmanager
+def using(store: TableStore | None) -> Iterator[None]:
+    """Make ``store`` the store of the code run inside (None: compute every table)."""
+    token = TABLES.set(store)
+    try:
+        yield
+    finally:
+        TABLES.reset(token)
 
 
 def stored(name: str, inputs: str, compute: Callable[[], np.ndarray]) -> np.ndarray:
