@@ -137,3 +137,14 @@ def test_all_papers_and_index(tmp_path: Path) -> None:
     assert (tmp_path / "raouf2013" / "REPORT.md").read_text().startswith("# Reproduction report")
     bad = repro("paper=all", "experiment=fig3", f"results_dir={tmp_path}")
     assert bad.returncode == 2 and "paper=<key>" in bad.stderr
+
+
+def test_start_up_imports_no_solver_or_plotting_library() -> None:
+    """``import repro.cli`` (what every command, and every warm run, pays) leaves matplotlib, the ODE
+    solvers and the optimisers to their first use."""
+    heavy = ("matplotlib", "scipy.integrate", "cvxpy", "clarabel", "highspy", "PIL")
+    out = subprocess.run([sys.executable, "-c", "import sys, repro.cli; print(' '.join(m for m in "
+                          f"{heavy!r} if m in sys.modules))"], cwd=ROOT, capture_output=True, text=True,
+                         timeout=120)
+    assert out.returncode == 0, out.stderr
+    assert out.stdout.split() == []

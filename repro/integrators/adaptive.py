@@ -19,7 +19,6 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 import numpy as np
-from scipy.integrate import solve_ivp
 
 from repro.integrators.base import Jacobian, ProgressFn, Recorder, Solution, System, sample_times
 
@@ -51,6 +50,8 @@ class AdaptiveRK:
     def integrate(self, system: System, x0: np.ndarray, t0: float, t1: float,
                   progress: ProgressFn | None = None) -> Solution:
         """Integrate from t0 to t1, sampling every dt."""
+        from scipy.integrate import solve_ivp  # on first use: a warm run, which simulates nothing, skips it
+
         times = sample_times(t0, t1, self.dt)
         rec = Recorder(times, system.n_x, system.n_u, self.bound)
         x = np.array(x0, dtype=float)
@@ -85,6 +86,8 @@ class AdaptiveRK:
                     progress: ProgressFn | None) -> Solution:
         """A continuous controller: one call of the embedded pair over the whole span, sampled at the
         t_k; a state leaving the bound ends the integration there (a terminal event)."""
+        from scipy.integrate import solve_ivp
+
         def f(tt: float, xx: np.ndarray) -> np.ndarray:
             if progress is not None:
                 progress(float(tt))
