@@ -56,6 +56,8 @@ def tree_copy() -> Path:
     copy = Path(tempfile.mkdtemp(prefix="repro-bench-tree-")) / "repro"
     shutil.copytree(ROOT, copy, ignore=shutil.ignore_patterns(
         ".git", "results", ".repro-cache", "outputs", "multirun", ".ci-venv", "*.egg-info", "__pycache__"))
+    # compiled as the user's checkout is (the first import of a fresh copy compiles every module, ~1 s)
+    subprocess.run([sys.executable, "-m", "compileall", "-q", str(copy / "repro")], check=True)
     return copy
 
 

@@ -11,10 +11,12 @@ runner (repro.runner) turns them into Results, the report (repro.report) reads t
 
 from __future__ import annotations
 
+import multiprocessing
 import os
 import shlex
 import sys
 import time
+from concurrent.futures import ProcessPoolExecutor
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Mapping
@@ -38,7 +40,7 @@ from repro.plan_memo import PlanMemo
 from repro.preflight import check_overrides, check_syntax, check_writable, hydra_message, overrides_of
 from repro.report_stamp import ReportStamps
 from repro.results import Result
-from repro.runner import DoneFn, Ran, execute, execute_all
+from repro.runner import DoneFn, Ran, execute, execute_all, ignore_sigint, jobs_for
 from repro.sweep import RESULTS_POINTER, gather_interrupted, write_job_status
 
 CONF_DIR = Path(__file__).resolve().parents[1] / "conf"
@@ -171,16 +173,45 @@ def run_paper(cfg: DictConfig, task: list[str]) -> report.Outcome:
     return outcome
 
 
-def _paper_config(cfg: DictConfig, overrides: list[str]) -> DictConfig:
+def _paper_config(cache: bool, cache_dir: str, overrides: list[str]) -> DictConfig:
     """The composed config of one paper of ``paper=all`` (from the plan memo when it holds it)."""
-    if not cfg.cache:
+    if not cache:
         return compose(config_name="config", overrides=overrides)
 
     def composed(o: list[str]) -> dict:
         data = OmegaConf.to_container(compose(config_name="config", overrides=o), resolve=True)
         assert isinstance(data, dict)
         return data
-    return OmegaConf.create(PlanMemo(Path(str(cfg.cache_dir))).top_config(overrides, composed))
+    return OmegaConf.create(PlanMemo(Path(cache_dir)).top_config(overrides, composed))
+
+
+def _plan_of(job: tuple[str, bool, str, list[str], list[str]]) -> Plan:
+    """One paper's plan of ``paper=all``: (key, cache, cache_dir, the task's overrides, the settings)."""
+    key, cache, cache_dir, keep, settings = job
+    task = [f"paper={key}", *keep]
+    return make_plan(_paper_config(cache, cache_dir, [*task, *settings]), task)
+
+
+def _plan_all(cfg: DictConfig, keep: list[str], settings: list[str]) -> list[Plan]:
+    """Every paper's plan, in worker processes (one per core, ``jobs=``) when the cache is on: a cold
+    plan builds every run's controller (veldpaus1996's periodic reference, the MPC compilations), 30 s
+    of CPU one paper after another. The tables a plan builds reach the runs through the table store
+    (beside the cache, so only with the cache on). A plan that fails raises here, in paper order."""
+    jobs = [(key, bool(cfg.cache), str(cfg.cache_dir), keep, settings) for key in papers()]
+    workers = jobs_for(int(cfg.jobs), len(jobs)) if cfg.cache else 1
+    if workers <= 1:
+        return [_plan_of(job) for job in jobs]
+    context = multiprocessing.get_context("fork" if sys.platform.startswith("linux") else "spawn")
+    pool = ProcessPoolExecutor(max_workers=workers, mp_context=context, initializer=ignore_sigint)
+    try:
+        plans = list(pool.map(_plan_of, jobs))
+    except BaseException:
+        for process in list(getattr(pool, "_processes", {}).values()):
+            process.terminate()
+        pool.shutdown(wait=True, cancel_futures=True)
+        raise
+    pool.shutdown()
+    return plans
 
 
 def run_all(cfg: DictConfig, task: list[str]) -> int:
@@ -193,26 +224,23 @@ def run_all(cfg: DictConfig, task: list[str]) -> int:
     settings = [f"results_dir={cfg.results_dir}", f"cache={str(bool(cfg.cache)).lower()}",
                 f"cache_dir={cfg.cache_dir}", f"sensitivity={str(bool(cfg.sensitivity)).lower()}",
                 f"jobs={int(cfg.jobs)}", f"max_samples={int(cfg.max_samples)}"]
-    plans, tasks, cfgs = [], [], []
+    plans, tasks = [], []
     codes: list[int] = []
     stores = _Stores.of(cfg)  # every paper's cache_dir is cfg's (settings above)
-    for key in papers():
-        paper_cfg = _paper_config(cfg, [f"paper={key}", *keep, *settings])
-        paper_task = [f"paper={key}", *keep]
-        planned = make_plan(paper_cfg, paper_task)
+    for planned in _plan_all(cfg, keep, settings):
+        paper_task = [f"paper={planned.key}", *keep]
         _announce(planned)
-        unchanged = _unchanged(paper_cfg, paper_task, planned, stores)
+        unchanged = _unchanged(cfg, paper_task, planned, stores)  # cfg's folders are every paper's
         if unchanged is not None:
             codes.append(unchanged.exit_code)
             continue
         plans.append(planned)
         tasks.append(paper_task)
-        cfgs.append(paper_cfg)
     progress = Progress()
     ran = execute_all(plans, stores.results, int(cfg.jobs), progress, _done(progress)) if plans else []
     progress.clear()
-    for c, t, p, r in zip(cfgs, tasks, plans, ran):
-        outcome = _report(c, t, p, r, stores)
+    for t, p, r in zip(tasks, plans, ran):
+        outcome = _report(cfg, t, p, r, stores)
         _stamp(t, p, outcome, stores)
         codes.append(outcome.exit_code)
     index = report.write_index(Path(str(cfg.results_dir)), papers())

@@ -11,7 +11,6 @@ from __future__ import annotations
 
 import multiprocessing
 import os
-import signal
 import sys
 from concurrent.futures import ProcessPoolExecutor
 from dataclasses import dataclass
@@ -20,6 +19,7 @@ from typing import Any, Mapping, Sequence
 
 from repro.registry import get_figure_kind
 from repro.results import Result
+from repro.runner import ignore_sigint
 
 
 @dataclass(frozen=True)
@@ -55,7 +55,7 @@ def draw_figures(todo: Sequence[FigureJob], jobs: int = 1) -> dict[str, tuple[bo
     # the longest first, so that no worker is left with a long figure at the end: a figure's cost grows
     # with the samples it plots
     order = sorted(todo, key=lambda job: -sum(int(r.data.size) for r in job.runs.values()))
-    pool = ProcessPoolExecutor(max_workers=workers, mp_context=context, initializer=_ignore_sigint)
+    pool = ProcessPoolExecutor(max_workers=workers, mp_context=context, initializer=ignore_sigint)
     try:
         outcomes = dict(zip((job.figure for job in order), pool.map(draw_one, order)))
     except BaseException:
@@ -67,7 +67,3 @@ def draw_figures(todo: Sequence[FigureJob], jobs: int = 1) -> dict[str, tuple[bo
     pool.shutdown()
     return {job.figure: outcomes[job.figure] for job in todo}
 
-
-def _ignore_sigint() -> None:
-    """Workers leave Ctrl-C to the parent, which stops them."""
-    signal.signal(signal.SIGINT, signal.SIG_IGN)

@@ -475,6 +475,16 @@ class Plan:
     sensitivity: bool
     partial: bool
 
+    def __getstate__(self) -> dict[str, Any]:
+        """For a plan made in a worker process (``paper=all``): the paper node as plain data (the
+        structured-config types it is checked against are made at run time and do not pickle)."""
+        state = dict(self.__dict__)
+        state["paper"] = OmegaConf.to_container(self.paper, resolve=True)
+        return state
+
+    def __setstate__(self, state: dict[str, Any]) -> None:
+        self.__dict__.update({**state, "paper": OmegaConf.create(state["paper"])})
+
     @property
     def compute(self) -> list[Run]:
         """The runs to compute (alternative readings only with sensitivity=true)."""

@@ -131,7 +131,7 @@ def execute_all(plans: Sequence[Plan], cache: ResultCache | None, jobs: int = 0,
             store(i, run, run_one(run, report))
         return outs
     context = multiprocessing.get_context("fork" if sys.platform.startswith("linux") else "spawn")
-    pool = ProcessPoolExecutor(max_workers=workers, mp_context=context, initializer=_ignore_sigint)
+    pool = ProcessPoolExecutor(max_workers=workers, mp_context=context, initializer=ignore_sigint)
     try:
         futures: dict[Future[Result], tuple[int, Run]] = {pool.submit(_child, run): (i, run)
                                                           for i, run in first}
@@ -147,7 +147,7 @@ def execute_all(plans: Sequence[Plan], cache: ResultCache | None, jobs: int = 0,
     return outs
 
 
-def _ignore_sigint() -> None:
+def ignore_sigint() -> None:
     """Workers leave Ctrl-C to the parent, which stops them (one line, no traceback per worker)."""
     signal.signal(signal.SIGINT, signal.SIG_IGN)
 

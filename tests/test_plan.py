@@ -125,6 +125,21 @@ def test_partial_plan_judges_only_claims_whose_experiments_all_run() -> None:
     assert set(plan.figures) == {"fig3"}
 
 
+def test_a_plan_made_in_a_worker_process_comes_back_whole() -> None:
+    """paper=all plans in worker processes: a Plan pickles (its paper node as plain data, the typed
+    config nodes do not pickle) and comes back with the same runs, keys, claims and paper text."""
+    import pickle
+
+    plan = plan_of("paper=tenbult1993", "sim.duration=0.3")
+    back = pickle.loads(pickle.dumps(plan))
+    assert OmegaConf.get_type(plan.paper) is PaperConf  # the typed node, which does not pickle as is
+    assert OmegaConf.to_container(back.paper) == OmegaConf.to_container(plan.paper, resolve=True)
+    assert back.paper.title == plan.paper.title and list(back.paper.figures) == list(plan.paper.figures)
+    assert {k: r.cache_key() for k, r in back.runs.items()} == {k: r.cache_key() for k, r in plan.runs.items()}
+    assert back.claims == plan.claims and back.declared == plan.declared and back.figures == plan.figures
+    assert [r.id for r in back.compute] == [r.id for r in plan.compute]
+
+
 def test_value_overrides_on_a_copy_equal_a_full_composition() -> None:
     """Controls and alternatives set values on a copy of the experiment's composed config; for every one
     of veldpaus1996 and raouf2013 that equals Hydra's compose of the merged override list."""
