@@ -11,12 +11,11 @@ runner (repro.runner) turns them into Results, the report (repro.report) reads t
 
 from __future__ import annotations
 
-import multiprocessing
 import os
 import shlex
+import signal
 import sys
 import time
-from concurrent.futures import ProcessPoolExecutor
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Mapping
@@ -40,7 +39,7 @@ from repro.plan_memo import PlanMemo
 from repro.preflight import check_overrides, check_syntax, check_writable, hydra_message, overrides_of
 from repro.report_stamp import ReportStamps
 from repro.results import Result
-from repro.runner import DoneFn, Ran, execute, execute_all, ignore_sigint, jobs_for
+from repro.runner import DoneFn, Ran, execute, execute_all, jobs_for, worker_pool
 from repro.sweep import RESULTS_POINTER, gather_interrupted, write_job_status
 
 CONF_DIR = Path(__file__).resolve().parents[1] / "conf"
@@ -201,17 +200,8 @@ def _plan_all(cfg: DictConfig, keep: list[str], settings: list[str]) -> list[Pla
     workers = jobs_for(int(cfg.jobs), len(jobs)) if cfg.cache else 1
     if workers <= 1:
         return [_plan_of(job) for job in jobs]
-    context = multiprocessing.get_context("fork" if sys.platform.startswith("linux") else "spawn")
-    pool = ProcessPoolExecutor(max_workers=workers, mp_context=context, initializer=ignore_sigint)
-    try:
-        plans = list(pool.map(_plan_of, jobs))
-    except BaseException:
-        for process in list(getattr(pool, "_processes", {}).values()):
-            process.terminate()
-        pool.shutdown(wait=True, cancel_futures=True)
-        raise
-    pool.shutdown()
-    return plans
+    with worker_pool(workers) as pool:
+        return list(pool.map(_plan_of, jobs))
 
 
 def run_all(cfg: DictConfig, task: list[str]) -> int:
@@ -394,6 +384,7 @@ def main() -> None:
         sys.exit(128 + 13)
     except KeyboardInterrupt:
         _clear_progress_line()
+        signal.signal(signal.SIGINT, signal.SIG_IGN)  # a second Ctrl-C does not cut the table short
         gathered = gather_interrupted()
         print("repro: interrupted" + ("" if gathered is None else
                                       f"; the sweep's {gathered} job(s) so far gathered in sweep.csv"),

@@ -15,8 +15,9 @@ import sys
 import time
 import traceback
 from concurrent.futures import Future, ProcessPoolExecutor, as_completed
+from contextlib import contextmanager
 from dataclasses import dataclass
-from typing import Callable, Sequence
+from typing import Callable, Iterator, Sequence
 
 import pandas as pd
 
@@ -130,25 +131,32 @@ def execute_all(plans: Sequence[Plan], cache: ResultCache | None, jobs: int = 0,
             report = None if progress is None else (lambda rid, t, i=i, run=run: progress(label(i, run), t))
             store(i, run, run_one(run, report))
         return outs
-    context = multiprocessing.get_context("fork" if sys.platform.startswith("linux") else "spawn")
-    pool = ProcessPoolExecutor(max_workers=workers, mp_context=context, initializer=ignore_sigint)
-    try:
+    with worker_pool(workers) as pool:
         futures: dict[Future[Result], tuple[int, Run]] = {pool.submit(_child, run): (i, run)
                                                           for i, run in first}
         for future in as_completed(futures):
             store(*futures[future], future.result())
+    return outs
+
+
+@contextmanager
+def worker_pool(workers: int) -> Iterator[ProcessPoolExecutor]:
+    """Worker processes (forked on Linux) that leave Ctrl-C to this process: on Ctrl-C, or any failure
+    while the pool is in use, they are stopped at once rather than waited for (one line, no traceback
+    per worker). Used by the runs, the plans of ``paper=all`` and the figures."""
+    context = multiprocessing.get_context("fork" if sys.platform.startswith("linux") else "spawn")
+    pool = ProcessPoolExecutor(max_workers=workers, mp_context=context, initializer=_ignore_sigint)
+    try:
+        yield pool
     except BaseException:
-        # Ctrl-C (or a failure here): stop the workers now rather than wait for their runs
         for process in list(getattr(pool, "_processes", {}).values()):
             process.terminate()
         pool.shutdown(wait=True, cancel_futures=True)  # the workers are gone: this returns at once
         raise
     pool.shutdown()
-    return outs
 
 
-def ignore_sigint() -> None:
-    """Workers leave Ctrl-C to the parent, which stops them (one line, no traceback per worker)."""
+def _ignore_sigint() -> None:
     signal.signal(signal.SIGINT, signal.SIG_IGN)
 
 

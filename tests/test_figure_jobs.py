@@ -5,7 +5,7 @@ from __future__ import annotations
 import numpy as np
 import pandas as pd
 
-from repro.figure_jobs import FigureJob, draw_figures, workers_for
+from repro.figure_jobs import FigureJob, draw_figures
 from repro.results import Result
 
 
@@ -38,10 +38,3 @@ def test_parallel_drawing_gives_the_serial_bytes_and_notes(tmp_path) -> None:  #
     ok, notes = parallel["fig_bad"]
     assert not ok and notes[0].startswith("not drawn: ") and "no_such_signal" in notes[0]
     assert (tmp_path / "serial" / "fig_a.png").read_bytes() != (tmp_path / "serial" / "fig_b.png").read_bytes()
-
-
-def test_workers_never_exceed_the_figures() -> None:
-    assert workers_for(4, 2) == 2
-    assert workers_for(1, 10) == 1
-    assert workers_for(0, 1) == 1
-    assert workers_for(3, 0) == 1

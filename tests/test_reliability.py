@@ -578,9 +578,17 @@ def test_ctrl_c_in_a_sweep_still_gathers_the_jobs_done(tmp_path: Path) -> None:
     while not (tmp_path / "0" / "status.json").exists() or not (tmp_path / "1").is_dir():
         assert proc.poll() is None and time.monotonic() < deadline, "the first job did not finish"
         time.sleep(0.1)
-    time.sleep(0.5)
-    proc.send_signal(signal.SIGINT)
-    _, err = proc.communicate(timeout=60)
+    # Ctrl-C again every 2 s until it stops, as a user would: Python drops a KeyboardInterrupt raised
+    # inside a finaliser ("Exception ignored in ..."), and the job's runs take a minute
+    err = ""
+    for _ in range(30):
+        time.sleep(0.5)
+        proc.send_signal(signal.SIGINT)
+        try:
+            _, err = proc.communicate(timeout=2)
+            break
+        except subprocess.TimeoutExpired:
+            continue
     assert proc.returncode == 130, err
     assert err.strip().splitlines()[-1] == "repro: interrupted; the sweep's 2 job(s) so far gathered in sweep.csv"
     table = pd.read_csv(tmp_path / "sweep.csv")

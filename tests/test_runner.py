@@ -61,3 +61,14 @@ def test_a_shared_content_address_is_computed_once() -> None:
     assert len(sources) == 2 * len(plan.compute)
     for rid in out[0]:
         assert out[0][rid].result.wall_s == out[1][rid].result.wall_s  # one computation, two runs
+
+
+def test_workers_never_exceed_the_work() -> None:
+    """jobs_for (runs, plans and figures): the request, one per core for 0, never more than the work."""
+    from repro.runner import jobs_for
+
+    assert jobs_for(4, 2) == 2
+    assert jobs_for(1, 10) == 1
+    assert jobs_for(0, 1) == 1
+    assert jobs_for(3, 0) == 1
+    assert 1 <= jobs_for(0, 1000) <= 1000
