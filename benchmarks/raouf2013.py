@@ -35,12 +35,12 @@ from pathlib import Path  # noqa: E402
 import numpy as np  # noqa: E402
 from scipy.integrate import solve_ivp  # noqa: E402
 
-from repro.analysis.floquet import floquet  # noqa: E402
 from repro.controllers.output_redefinition import OutputRedefinition  # noqa: E402
 from repro.integrators.base import Jacobian  # noqa: E402
 from repro.models.two_flexible_link import TwoFlexibleLink  # noqa: E402
 from repro.papers.raouf2013.time_varying import (PeriodicInternalDynamics, desired_joint_motion,  # noqa: E402
-                                                  floquet_along, internal_matrices_along)
+                                                  floquet_along, floquet_along_segments,
+                                                  internal_matrices_along)
 from repro.simulation import ClosedLoop  # noqa: E402
 from repro.trajectories.triangle import Triangle  # noqa: E402
 from repro.trajectories.virtual_space import quasi_static_reference  # noqa: E402
@@ -55,17 +55,6 @@ def timed(fn: Callable[[], object]) -> tuple[float, object]:
     return time.perf_counter() - start, value
 
 
-def adaptive_exponents(dyn: PeriodicInternalDynamics, segments: int = 40) -> np.ndarray:
-    """The former monodromy route (module docstring)."""
-    h = dyn.period / segments
-    P, log_scale = np.eye(2), 0.0
-    for k in range(segments):
-        P = floquet(dyn, h, k * h, rtol=1e-9, atol=1e-14, method="DOP853").monodromy @ P
-        norm = float(np.linalg.norm(P))
-        P, log_scale = P / norm, log_scale + np.log(norm)
-    return np.sort((np.log(np.abs(np.linalg.eigvals(P))) + log_scale) / dyn.period)[::-1]
-
-
 def floquet_timings() -> dict[str, dict[str, float]]:
     model = TwoFlexibleLink()
     motion = desired_joint_motion(quasi_static_reference(model, Triangle(), 0.005, 1), 800)
@@ -78,7 +67,7 @@ def floquet_timings() -> dict[str, dict[str, float]]:
         A = np.array(A_new)
         A[-1] = A[0]
         dyn = PeriodicInternalDynamics(t=motion.t, A=A, period=motion.period)
-        t_m_old, e_old = timed(lambda: adaptive_exponents(dyn))
+        t_m_old, e_old = timed(lambda: floquet_along_segments(dyn).exponents)
         t_m_new, e_new = timed(lambda: floquet_along(dyn).exponents)
         name = f"link {link}, alpha = {alpha}"
         out[name] = {"A_old_ms": 1e3 * t_a_old, "A_new_ms": 1e3 * t_a_new,

@@ -135,12 +135,15 @@ def test_time_varying_lambda_is_c1_at_t_max():
     assert abs(before[3] - (2 * np.pi) ** 2 * 20.0 / 1000.0) < 1e-6
 
 
-def test_three_passes_give_the_exact_jets():
+@pytest.mark.parametrize("more", [4, 6])
+def test_three_passes_give_the_exact_jets(more: int):
+    """passes = 3 (written out on floats) and the general jet route with more fixed-point passes give
+    the same derivatives to rounding: the three passes are exact already."""
     m = RTRobot()
     rng = np.random.default_rng(4)
     for adaptation in ("direct", "composite"):
         c3 = AdaptiveCTCRC(m, Sinusoid(), adaptation=adaptation, passes=3)
-        c6 = dataclasses.replace(c3, passes=6)
+        c6 = dataclasses.replace(c3, passes=more)
         q, qd = rng.normal(size=3), rng.normal(size=3)
         z = np.concatenate([[0.1], rng.uniform(1.0, 5.0, size=4)])
         a, b = c3._solve(0.4, q, qd, z), c6._solve(0.4, q, qd, z)
@@ -324,20 +327,6 @@ def test_written_out_passes_equal_the_jet_passes(k):
                     jets = c._motor_reference_derivatives_jets(*args)
                     np.testing.assert_allclose(fast, jets, rtol=0, atol=0)
                     assert all(np.isfinite(fast))
-
-
-def test_passes_beyond_three_take_the_jet_route():
-    """passes = 4 runs the general jet route (one more fixed-point pass): the same derivatives to
-    rounding, the three passes being exact already."""
-    rng = np.random.default_rng(21)
-    m = RTRobot()
-    c3 = AdaptiveCTCRC(m, Sinusoid(), adaptation="composite")
-    c4 = dataclasses.replace(c3, passes=4)
-    q, qd = rng.normal(size=3), rng.normal(size=3)
-    z = np.concatenate([[0.2], rng.uniform(1.0, 5.0, size=4)])
-    a, b = c3._solve(1.3, q, qd, z), c4._solve(1.3, q, qd, z)
-    np.testing.assert_allclose([a["q_ur_dot"], a["q_ur_ddot"]], [b["q_ur_dot"], b["q_ur_ddot"]],
-                               rtol=1e-12, atol=1e-12)
 
 
 def test_numerical_samples_kept_in_time_order():

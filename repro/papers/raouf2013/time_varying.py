@@ -26,6 +26,7 @@ from dataclasses import dataclass, field
 import numpy as np
 from scipy.interpolate import CubicSpline
 
+from repro.analysis.floquet import floquet
 from repro.analysis.magnus import magnus_monodromy
 from repro.models.two_flexible_link import TwoFlexibleLink
 from repro.trajectories.virtual_space import QuasiStaticReference
@@ -173,6 +174,22 @@ def floquet_along(dynamics: PeriodicInternalDynamics, substeps: int = 4) -> Floq
     scaled = magnus_monodromy(dynamics.at, dynamics.t, substeps)
     with np.errstate(divide="ignore"):
         exps = (np.log(np.abs(np.linalg.eigvals(scaled.matrix))) + scaled.log_scale) / T
+    return FloquetExponents(exponents=np.sort(exps)[::-1], period=T)
+
+
+def floquet_along_segments(dynamics: PeriodicInternalDynamics, segments: int = 40) -> FloquetExponents:
+    """The same exponents by the former, independent route: the renormalised product of the adaptive
+    DOP853 transition matrices (rtol 1e-9, ``repro.analysis.floquet``) of ``segments`` equal parts of
+    the period, A_f(t) from the spline at every right-hand side. Some 100 times slower than
+    :func:`floquet_along`; the second route its tests and ``benchmarks/raouf2013.py`` compare it with."""
+    T = dynamics.period
+    h = T / segments
+    P, log_scale = np.eye(2), 0.0
+    for k in range(segments):
+        P = floquet(dynamics, h, k * h, rtol=1e-9, atol=1e-14, method="DOP853").monodromy @ P
+        norm = float(np.linalg.norm(P))
+        P, log_scale = P / norm, log_scale + np.log(norm)
+    exps = (np.log(np.abs(np.linalg.eigvals(P))) + log_scale) / T
     return FloquetExponents(exponents=np.sort(exps)[::-1], period=T)
 
 

@@ -9,13 +9,13 @@ import numpy as np
 import pytest
 from numpy.testing import assert_allclose
 
-from repro.analysis.floquet import floquet
 from repro.analysis.internal_dynamics import internal_matrix
 from repro.models.two_flexible_link import TwoFlexibleLink
 from repro.papers.raouf2013.sector import (harmonic_coefficients, inverse_hinf_second_order, psi, row_terms,
                                            sector_along)
 from repro.papers.raouf2013.time_varying import (DesiredJointMotion, PeriodicInternalDynamics,
-                                                  desired_joint_motion, floquet_along, internal_matrix_along,
+                                                  desired_joint_motion, floquet_along, floquet_along_segments,
+                                                  internal_matrix_along,
                                                   paper_matrix, periodic_internal_dynamics)
 from repro.trajectories.triangle import Triangle
 from repro.trajectories.virtual_space import QuasiStaticReference
@@ -66,25 +66,13 @@ def test_floquet_of_a_triangular_periodic_matrix_closed_form() -> None:
     assert_allclose(res.exponents, [5.0, -40.0], rtol=1e-6)
 
 
-def _adaptive_exponents(dyn: PeriodicInternalDynamics, segments: int = 40) -> np.ndarray:
-    """The former route: the renormalised product of the DOP853 transition matrices (rtol 1e-9) of 40
-    equal segments of the period, A_f(t) from the spline at every right-hand side."""
-    h = dyn.period / segments
-    P, log_scale = np.eye(2), 0.0
-    for k in range(segments):
-        P = floquet(dyn, h, k * h, rtol=1e-9, atol=1e-14, method="DOP853").monodromy @ P
-        norm = float(np.linalg.norm(P))
-        P, log_scale = P / norm, log_scale + np.log(norm)
-    return np.sort((np.log(np.abs(np.linalg.eigvals(P))) + log_scale) / dyn.period)[::-1]
-
-
 @pytest.mark.parametrize("link, alpha", [(2, 0.9), (1, 0.8), (2, 0.5)])
 def test_magnus_floquet_agrees_with_the_adaptive_route(link: int, alpha: float) -> None:
     """The Magnus product on the spline's knots and the adaptive DOP853 segments give the same exponents
     (the adaptive route's own error is ~1e-9 relative, rtol 1e-9 per segment)."""
     model, motion = _motion(0.01)
     dyn = periodic_internal_dynamics(model, motion, link, alpha)
-    assert_allclose(floquet_along(dyn).exponents, _adaptive_exponents(dyn), rtol=2e-8)
+    assert_allclose(floquet_along(dyn).exponents, floquet_along_segments(dyn).exponents, rtol=2e-8)
 
 
 def test_magnus_floquet_near_the_singular_weight_keeps_liouville() -> None:
