@@ -74,6 +74,22 @@ class ClosedLoop:
         z_dot = self._control(t, x).z_dot if self.n_z else np.zeros(0)
         return np.concatenate([qd, qdd, z_dot])
 
+    def loop_dynamics(self, t: float, x: np.ndarray) -> np.ndarray:
+        """``dynamics(t, x, control(t, x))`` in one pass, for a continuous controller (the input recomputed
+        at every evaluation): the same operations on the same operands, so the same floats (tested), without
+        the second lookup of the input, the repeated conversions and splits of the two calls."""
+        x = np.asarray(x, dtype=float)
+        n = self.n
+        seen = self.measured(t, x)
+        self.controller.sample(t, seen[:n], seen[n:2 * n], seen[2 * n:])
+        out = self._control(t, x, seen)
+        u = out.u if self.plant is None else self.plant.applied(out.u)
+        q, qd = x[:n], x[n:2 * n]
+        qdd = self.model.accelerations(q, qd, u)
+        if self.plant is not None and self.plant.has_friction:
+            qdd = qdd - np.linalg.solve(self.model.mass_matrix(q), self.plant.friction(qd))
+        return np.concatenate([qd, qdd, out.z_dot if self.n_z else np.zeros(0)])
+
     def initial_state(self, t0: float, q0: np.ndarray, qd0: np.ndarray) -> np.ndarray:
         """x(t0) with the controller's own initial state."""
         z0 = self.controller.initial_state(t0, q0, qd0)

@@ -155,9 +155,10 @@ class OutputRedefinition(ContinuousLaw):
         return d
 
     def _desired(self, t: float) -> DesiredOutputs:
-        r = self._ref(t)
+        paper = self.rates == "paper"
+        r = self._ref(t, rates=not paper)
         beta, a = self.model.beta, self.weights
-        if self.rates == "paper":
+        if paper:
             q_fd, q_fdd = np.zeros(2), np.zeros(2)
             q_rd, q_rdd = r.Qd, r.Qdd
         else:

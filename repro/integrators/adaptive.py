@@ -16,6 +16,7 @@ none, scipy estimates the Jacobian by finite differences.
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
 
 import numpy as np
@@ -91,10 +92,12 @@ class AdaptiveRK:
         def f(tt: float, xx: np.ndarray) -> np.ndarray:
             if progress is not None:
                 progress(float(tt))
-            return system.dynamics(tt, xx, system.control(tt, xx))
+            return system.loop_dynamics(tt, xx)
 
         def leaves_bound(tt: float, xx: np.ndarray) -> float:
-            return self.bound - float(np.max(np.abs(xx))) if np.all(np.isfinite(xx)) else -1.0
+            # bound - max|x| while x is finite, else -1 (max|x| is nan or inf exactly when x is not finite)
+            big = float(np.abs(xx).max())
+            return self.bound - big if big < math.inf else -1.0
 
         leaves_bound.terminal = True  # type: ignore[attr-defined]
         sol = solve_ivp(f, (times[0], times[-1]), x0, method=self.method, rtol=self.rtol,

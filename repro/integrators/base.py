@@ -30,6 +30,10 @@ class System(Protocol):
     def dynamics(self, t: float, x: np.ndarray, u: np.ndarray) -> np.ndarray:
         """x' for the input u."""
 
+    def loop_dynamics(self, t: float, x: np.ndarray) -> np.ndarray:
+        """x' with the input recomputed at (t, x): ``dynamics(t, x, control(t, x))`` (a continuous
+        controller; a system may fuse the two calls, giving the same floats)."""
+
     def stiff_jacobian(self) -> Jacobian | None:
         """The stiff part of d x'/d x (for an implicit method's Newton iterations), or None."""
 

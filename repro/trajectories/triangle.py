@@ -23,13 +23,24 @@ from repro.models.base import require_positive
 #: coefficients (increasing powers) of the rest-to-rest law s(tau), s(0) = 0, s(1) = 1
 _S = np.array([0.0, 0.0, 0.0, 0.0, 0.0, 126.0, -420.0, 540.0, -315.0, 70.0])
 _S_DERIVS = [_S] + [P.polyder(_S, k) for k in range(1, 5)]
+#: the same coefficients as Python floats, highest power first (Horner's order)
+_S_HORNER = tuple(tuple(float(v) for v in c[::-1]) for c in _S_DERIVS)
 
 
 def timing_law(tau: float, order: int = 0) -> float:
-    """d^order s / d tau^order of the 9th-degree rest-to-rest law at tau in [0, 1] (order 0..4)."""
+    """d^order s / d tau^order of the 9th-degree rest-to-rest law at tau in [0, 1] (order 0..4).
+
+    Horner's scheme on floats, the operations of ``numpy.polynomial.polynomial.polyval`` in its order
+    (the same float, tested), without its per-call array overhead (the law is evaluated at every step of
+    a simulation)."""
     if not 0 <= order <= 4:
         raise ValueError(f"timing_law order must be in 0..4, got {order}")
-    return float(P.polyval(tau, _S_DERIVS[order]))
+    tau = float(tau)
+    coefficients = _S_HORNER[order]
+    value = coefficients[0] + tau * 0.0
+    for c in coefficients[1:]:
+        value = c + value * tau
+    return value
 
 
 @dataclass(frozen=True)

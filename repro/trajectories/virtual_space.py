@@ -127,8 +127,8 @@ class ReferencePoint:
     Qd: np.ndarray  # [rad/s]
     Qdd: np.ndarray  # [rad/s^2]
     q_f: np.ndarray  # [-] quasi-static flexible coordinates (19)-(20)
-    q_fd: np.ndarray  # [1/s] their rate (spline derivative; neglected by eq. 18)
-    q_fdd: np.ndarray  # [1/s^2]
+    q_fd: np.ndarray | None  # [1/s] their rate (spline derivative; neglected by eq. 18); None if not asked
+    q_fdd: np.ndarray | None  # [1/s^2]
     q_r: np.ndarray  # [rad] rigid coordinates Q - beta q_f (18)
 
 
@@ -187,14 +187,16 @@ class QuasiStaticReference:
         L1, L2 = self.model.L
         return virtual_motion(pos, vel, acc, L1, L2, self.elbow)
 
-    def __call__(self, t: float) -> ReferencePoint:
-        """The desired motion at t."""
+    def __call__(self, t: float, rates: bool = True) -> ReferencePoint:
+        """The desired motion at t; without ``rates`` the spline rates q_fd', q_fd'' are not evaluated
+        (None: a law on the rates of eq. (18) does not read them, and they are two of the three spline
+        evaluations of a call)."""
         Q, Qd, Qdd = self.virtual(t)
         tm = float(t) % self.period
         s = self._spline
         q_f = s(tm)
-        return ReferencePoint(Q=Q, Qd=Qd, Qdd=Qdd, q_f=q_f, q_fd=s(tm, 1), q_fdd=s(tm, 2),
-                              q_r=Q - self.model.beta * q_f)
+        return ReferencePoint(Q=Q, Qd=Qd, Qdd=Qdd, q_f=q_f, q_fd=s(tm, 1) if rates else None,
+                              q_fdd=s(tm, 2) if rates else None, q_r=Q - self.model.beta * q_f)
 
 
 @lru_cache(maxsize=8)

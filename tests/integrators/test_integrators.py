@@ -20,7 +20,15 @@ LOG10 = float(np.log(10.0))
 # --------------------------------------------------------------------------------------------------
 
 
-class Oscillator:
+class _Unfused:
+    """``loop_dynamics`` of a small system: its two calls, as a ``System`` without a fused route has it."""
+
+    def loop_dynamics(self, t: float, x: np.ndarray) -> np.ndarray:
+        """dynamics(t, x, control(t, x))."""
+        return self.dynamics(t, x, self.control(t, x))  # type: ignore[attr-defined]
+
+
+class Oscillator(_Unfused):
     """Harmonic oscillator x'' = -x as x = (q, q'); no input. Exact: q = cos t for x0 = (1, 0)."""
 
     n_x = 2
@@ -48,7 +56,7 @@ class Oscillator:
         return np.array([np.cos(t), -np.sin(t)])
 
 
-class CosScalar:
+class CosScalar(_Unfused):
     """Linear time-varying scalar x' = cos(t) x; no input. Exact: x = x0 exp(sin t) (from t0 = 0)."""
 
     n_x = 1
@@ -76,7 +84,7 @@ class CosScalar:
         return np.array([np.exp(np.sin(t))])
 
 
-class ScalarFeedback:
+class ScalarFeedback(_Unfused):
     """Plant x' = a x + b u with state feedback u = -K x (sampled by the integrator)."""
 
     n_x = 1
@@ -107,7 +115,7 @@ class ScalarFeedback:
         return float(e - (e - 1.0) / self.a * self.b * self.K)
 
 
-class Growth:
+class Growth(_Unfused):
     """x' = x: grows as e^t, used to reach a divergence bound."""
 
     n_x = 1
@@ -130,7 +138,7 @@ class Growth:
         return None
 
 
-class NaNAfter:
+class NaNAfter(_Unfused):
     """x' = -x until t_bad, then the dynamics return NaN."""
 
     n_x = 1
@@ -156,7 +164,7 @@ class NaNAfter:
         return None
 
 
-class Counting:
+class Counting(_Unfused):
     """Time-varying input u = sin t + x with x' = -x + u; records every call."""
 
     n_x = 1
@@ -559,7 +567,7 @@ def test_progress_increasing_and_ends_at_t1(kind: Callable[..., object]) -> None
 # --------------------------------------------------------------------------------------------------
 
 
-class StiffLinear:
+class StiffLinear(_Unfused):
     """x' = A x with eigenvalues -1 and -1e5 (no input): stiff, with a known solution."""
 
     n_x, n_u = 2, 1

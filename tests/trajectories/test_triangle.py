@@ -6,7 +6,18 @@ import numpy as np
 import pytest
 from numpy.testing import assert_allclose
 
+from numpy.polynomial import polynomial as P
+
 from repro.trajectories.triangle import Triangle, timing_law
+
+
+@pytest.mark.parametrize("order", range(5))
+def test_timing_law_is_numpys_polyval_to_the_bit(order: int) -> None:
+    """The Horner loop on floats gives polyval's floats (the simulation's desired motion is unchanged)."""
+    coefficients = P.polyder([0.0, 0.0, 0.0, 0.0, 0.0, 126.0, -420.0, 540.0, -315.0, 70.0], order)
+    tau = np.random.default_rng(order).uniform(0.0, 1.0, 2000).tolist() + [0.0, 0.5, 1.0]
+    got = np.array([timing_law(x, order) for x in tau])
+    np.testing.assert_array_equal(got, [float(P.polyval(x, coefficients)) for x in tau])
 
 
 def test_timing_law_is_rest_to_rest_to_fourth_order() -> None:

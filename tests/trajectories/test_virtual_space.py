@@ -81,6 +81,15 @@ def test_deflection_scales_with_compliance() -> None:
     assert_allclose(qh * 1e3, qs, rtol=2e-2)
 
 
+def test_without_rates_the_same_point_less_the_spline_rates(reference: QuasiStaticReference) -> None:
+    """``rates=False`` leaves out q_fd', q_fd'' and changes nothing else, to the bit."""
+    for t in np.random.default_rng(3).uniform(0.0, 9.0, 50):
+        full, lean = reference(t), reference(t, rates=False)
+        assert lean.q_fd is None and lean.q_fdd is None
+        for name in ("Q", "Qd", "Qdd", "q_f", "q_r"):
+            np.testing.assert_array_equal(getattr(lean, name), getattr(full, name))
+
+
 def test_needs_a_periodic_trajectory(model: TwoFlexibleLink) -> None:
     class NoPeriod:
         def __call__(self, t: float):  # pragma: no cover - not reached

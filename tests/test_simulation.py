@@ -1,0 +1,47 @@
+"""The closed loop (repro.simulation): its fused continuous route against the two calls it replaces."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from repro.controllers.ctcrc import AdaptiveCTCRC
+from repro.controllers.output_redefinition import OutputRedefinition
+from repro.models.rt_robot import RTRobot
+from repro.models.two_flexible_link import TwoFlexibleLink
+from repro.plant import PlantEffects
+from repro.simulation import ClosedLoop
+from repro.trajectories.sinusoid import Sinusoid
+from repro.trajectories.triangle import Triangle
+
+
+def _ctcrc(derivatives: str) -> AdaptiveCTCRC:
+    return AdaptiveCTCRC(RTRobot(), Sinusoid(w_s=1.0, w_e=0.5), derivatives=derivatives, a_weak=1.0)
+
+
+LOOPS = {
+    "ctcrc_weak": lambda: ClosedLoop(RTRobot(), _ctcrc("weak")),
+    "ctcrc_analytical": lambda: ClosedLoop(RTRobot(), _ctcrc("analytical")),
+    "ctcrc_noise_saturation_friction": lambda: ClosedLoop(
+        RTRobot(), _ctcrc("analytical"),
+        PlantEffects(noise_std=1e-3, noise_seed=2, saturation=[10.0, 50.0], coulomb=[0.5, 0.5, 0.5])),
+    "output_redefinition": lambda: ClosedLoop(
+        TwoFlexibleLink(), OutputRedefinition(TwoFlexibleLink(), Triangle(), dt_reference=0.05)),
+}
+
+
+@pytest.mark.parametrize("name", sorted(LOOPS))
+def test_loop_dynamics_is_dynamics_of_control_to_the_bit(name: str) -> None:
+    """``loop_dynamics(t, x)`` gives the floats of ``dynamics(t, x, control(t, x))`` (a continuous run's
+    Result does not change), at states around the initial one, each point asked twice (the input's cache),
+    with one loop per route so that neither route sees the other's cache."""
+    fused, split = LOOPS[name](), LOOPS[name]()
+    q0, qd0 = fused.controller.desired_state(0.3)
+    x0 = fused.initial_state(0.3, q0, qd0)
+    split.initial_state(0.3, q0, qd0)
+    rng = np.random.default_rng(7)
+    for k in range(40):
+        t = 0.3 + 0.05 * k
+        x = x0 + 0.05 * rng.standard_normal(x0.size)
+        for _ in range(2):
+            np.testing.assert_array_equal(fused.loop_dynamics(t, x), split.dynamics(t, x, split.control(t, x)))
