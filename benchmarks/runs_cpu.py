@@ -1,12 +1,16 @@
 """Benchmark: the CPU time of every run of one paper, computed in one process (not a test).
 
     PYTHONPATH=<checkout> python benchmarks/runs_cpu.py tenbult1993 [--only fig12 ...] [--label after]
+        [--repeat 3]
 
 Plans the paper as ``repro paper=<key>`` does (its experiments and their controls; no alternatives) and
 computes each distinct run (by content address) once, without the cache, timing it with
 ``time.process_time`` (the CPU of this process: a wall clock on a machine shared with other jobs
 measures the others too) and ``time.perf_counter``. Figures and reports are not drawn. Run it under the
 checkout to measure (PYTHONPATH), e.g. once on main and once on a branch, with the same ``--only``.
+
+With ``--repeat N`` each run is computed N times and the least CPU is kept (every time is written too):
+on a machine shared with other jobs the least is the closest to the run's own cost.
 
 Writes ``benchmarks/runs_<key>_<label>.json`` (per run: id, CPU and wall seconds, simulated seconds,
 evaluations of the dynamics, status) and prints a table, slowest first.
@@ -43,6 +47,8 @@ def main() -> None:
     parser.add_argument("paper")
     parser.add_argument("--only", nargs="*", default=None, help="run ids to time (default: every run)")
     parser.add_argument("--label", default="now", help="suffix of the JSON file (e.g. before, after)")
+    parser.add_argument("--repeat", type=int, default=1,
+                        help="compute each run this many times and keep the least CPU (a shared machine)")
     parser.add_argument("--compare", nargs=2, metavar=("BEFORE", "AFTER"), help="labels of two JSON files")
     args = parser.parse_args()
     if args.compare:
@@ -61,10 +67,14 @@ def main() -> None:
         if key in seen or (args.only is not None and run.id not in args.only):
             continue
         seen.add(key)
-        cpu, wall = time.process_time(), time.perf_counter()
-        res = run_one(run)
-        rows.append({"run": run.id, "cpu_s": round(time.process_time() - cpu, 3),
-                     "wall_s": round(time.perf_counter() - wall, 3), "sim_s": res.sim_s,
+        times = []
+        for _ in range(max(args.repeat, 1)):
+            cpu, wall = time.process_time(), time.perf_counter()
+            res = run_one(run)
+            times.append((time.process_time() - cpu, time.perf_counter() - wall))
+        cpu_s, wall_s = min(times)
+        rows.append({"run": run.id, "cpu_s": round(cpu_s, 3), "wall_s": round(wall_s, 3),
+                     "cpu_all_s": [round(c, 3) for c, _ in times], "sim_s": res.sim_s,
                      "evaluations": res.scalars.get("n_evaluations"), "status": res.status})
         print(f"{run.id}: {rows[-1]['cpu_s']:.2f} s CPU", file=sys.stderr, flush=True)
     load = os.getloadavg()[0] if hasattr(os, "getloadavg") else float("nan")

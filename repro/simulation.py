@@ -14,9 +14,9 @@ from __future__ import annotations
 
 import numpy as np
 
-from repro.controllers.base import BatchedLaw, ControlOutput, Controller
+from repro.controllers.base import BatchedLaw, ControlOutput, Controller, FloatLaw
 from repro.integrators.base import Jacobian
-from repro.models.base import BatchedDynamics, Model
+from repro.models.base import BatchedDynamics, FloatDynamics, Model
 from repro.plant import PlantEffects
 
 
@@ -32,6 +32,12 @@ class ClosedLoop:
         self.n_x = 2 * self.n + self.n_z
         self.n_u = int(model.m)
         self._last: tuple[float, bytes, ControlOutput] | None = None
+        # the float route of loop_dynamics: a law and a model written on floats, nothing in between, and a
+        # law that keeps no samples (then evaluate_floats is a pure function: no cache of the input needed)
+        self.float_route: tuple[FloatLaw, FloatDynamics] | None = None
+        if (self.plant is None and not controller.needs_hold and isinstance(model, FloatDynamics)
+                and isinstance(controller, FloatLaw)):
+            self.float_route = (controller, model)
 
     def split(self, x: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
         """(q, q', z) views of a state vector."""
@@ -77,9 +83,18 @@ class ClosedLoop:
     def loop_dynamics(self, t: float, x: np.ndarray) -> np.ndarray:
         """``dynamics(t, x, control(t, x))`` in one pass, for a continuous controller (the input recomputed
         at every evaluation): the same operations on the same operands, so the same floats (tested), without
-        the second lookup of the input, the repeated conversions and splits of the two calls."""
+        the second lookup of the input, the repeated conversions and splits of the two calls. A law and a
+        model written on floats (``FloatLaw``, ``FloatDynamics``) are evaluated on the floats of x, converted
+        once."""
         x = np.asarray(x, dtype=float)
         n = self.n
+        if self.float_route is not None:
+            law, model = self.float_route
+            self.controller.sample(t, x[:n], x[n:2 * n], x[2 * n:])
+            xs = x.tolist()
+            q_f, qd_f = xs[:n], xs[n:2 * n]
+            u_f, z_dot_f = law.evaluate_floats(t, q_f, qd_f, xs[2 * n:])
+            return np.array(qd_f + model.accelerations_floats(q_f, qd_f, u_f) + z_dot_f)
         seen = self.measured(t, x)
         self.controller.sample(t, seen[:n], seen[n:2 * n], seen[2 * n:])
         out = self._control(t, x, seen)

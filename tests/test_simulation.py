@@ -1,4 +1,4 @@
-"""The closed loop (repro.simulation): its fused continuous route against the two calls it replaces."""
+"""The closed loop (repro.simulation): its fused continuous routes against the two calls they replace."""
 
 from __future__ import annotations
 
@@ -19,14 +19,15 @@ def _ctcrc(derivatives: str) -> AdaptiveCTCRC:
     return AdaptiveCTCRC(RTRobot(), Sinusoid(w_s=1.0, w_e=0.5), derivatives=derivatives, a_weak=1.0)
 
 
+#: (loop, takes the float route)
 LOOPS = {
-    "ctcrc_weak": lambda: ClosedLoop(RTRobot(), _ctcrc("weak")),
-    "ctcrc_analytical": lambda: ClosedLoop(RTRobot(), _ctcrc("analytical")),
-    "ctcrc_noise_saturation_friction": lambda: ClosedLoop(
+    "ctcrc_weak": (lambda: ClosedLoop(RTRobot(), _ctcrc("weak")), True),
+    "ctcrc_analytical": (lambda: ClosedLoop(RTRobot(), _ctcrc("analytical")), True),
+    "ctcrc_noise_saturation_friction": (lambda: ClosedLoop(
         RTRobot(), _ctcrc("analytical"),
-        PlantEffects(noise_std=1e-3, noise_seed=2, saturation=[10.0, 50.0], coulomb=[0.5, 0.5, 0.5])),
-    "output_redefinition": lambda: ClosedLoop(
-        TwoFlexibleLink(), OutputRedefinition(TwoFlexibleLink(), Triangle(), dt_reference=0.05)),
+        PlantEffects(noise_std=1e-3, noise_seed=2, saturation=[10.0, 50.0], coulomb=[0.5, 0.5, 0.5])), False),
+    "output_redefinition": (lambda: ClosedLoop(
+        TwoFlexibleLink(), OutputRedefinition(TwoFlexibleLink(), Triangle(), dt_reference=0.05)), False),
 }
 
 
@@ -34,8 +35,11 @@ LOOPS = {
 def test_loop_dynamics_is_dynamics_of_control_to_the_bit(name: str) -> None:
     """``loop_dynamics(t, x)`` gives the floats of ``dynamics(t, x, control(t, x))`` (a continuous run's
     Result does not change), at states around the initial one, each point asked twice (the input's cache),
-    with one loop per route so that neither route sees the other's cache."""
-    fused, split = LOOPS[name](), LOOPS[name]()
+    with one loop per route so that neither route sees the other's cache; the CTCRC loops without plant
+    effects take the float route (``FloatLaw``, ``FloatDynamics``), the others the fused array route."""
+    build, floats = LOOPS[name]
+    fused, split = build(), build()
+    assert (fused.float_route is not None) == floats
     q0, qd0 = fused.controller.desired_state(0.3)
     x0 = fused.initial_state(0.3, q0, qd0)
     split.initial_state(0.3, q0, qd0)

@@ -45,6 +45,16 @@ class Controller(Protocol):
 
 
 @runtime_checkable
+class FloatLaw(Protocol):
+    """A continuous law written on Python floats, a pure function of (t, q, q', z) (the closed loop's float
+    route: one conversion of the state per evaluation); ``evaluate`` gives the same floats as arrays."""
+
+    def evaluate_floats(self, t: float, q: list[float], qd: list[float],
+                        z: list[float]) -> tuple[list[float], list[float]]:
+        """(u, z') at one instant, as lists of floats."""
+
+
+@runtime_checkable
 class BatchedLaw(Protocol):
     """A continuous law without controller state that evaluates its torques on a stack of states at one
     time (an implicit solver's finite-difference Jacobian: all columns in one call)."""

@@ -381,7 +381,14 @@ class AdaptiveCTCRC:
     def _solve(self, t: float, q: np.ndarray, qd: np.ndarray, z: np.ndarray,
                lyapunov: bool = False, full: bool = True) -> dict[str, Any]:
         """The law at (t, q, q', z): inputs, z', the motor reference and its derivatives, the errors
-        (and the Lyapunov function V (2.12) if ``lyapunov``); only the inputs and z' unless ``full``.
+        (and the Lyapunov function V (2.12) if ``lyapunov``); only the inputs and z' unless ``full``
+        (``_law`` on the floats of the arrays)."""
+        u, z_dot, more = self._law(t, q[:3].tolist(), qd[:3].tolist(), z.tolist(), lyapunov, full)
+        return {"u": np.array(u), "z_dot": np.array(z_dot), **more}
+
+    def _law(self, t: float, q: list[float], qd: list[float], z: list[float], lyapunov: bool,
+             full: bool) -> tuple[list[float], list[float], dict[str, Any]]:
+        """(u, z', the other quantities of ``_solve`` if ``full``) at (t, q, q', z) given as floats.
 
         The order-0 values (q_ur, F, e, e_r, the rates p^' and the plant's q_k'') are formed in closed
         form from (q, q'): this is all that weak and numerical differentiation need, and it is the
@@ -391,9 +398,9 @@ class AdaptiveCTCRC:
         p1, p2, p3, p4 = c.p1, c.p2, c.p3, c.p4
         b_s, b_e, b_u, k = c.b_s, c.b_e, c.b_u, c.k
         kr_s, kr_e, kr_u = c.kr_s, c.kr_e, c.kr_u
-        q0, q1, q2 = q[:3].tolist()
-        v0, v1, v2 = qd[:3].tolist()
-        zl = z.tolist()
+        q0, q1, q2 = q
+        v0, v1, v2 = qd
+        zl = z
         z0 = zl[0]
         ph = zl[1:5]
         adapt, composite, integral = c.adapt, c.composite, c.integral
@@ -449,21 +456,21 @@ class AdaptiveCTCRC:
                 qdd_u = (u_u - b_u * v2 + k * (q1 - q2)) / p4
                 r4 -= qdd_u * qdd_u * (ph[3] - p4)
             p_dot = [c.g1 * r0[0], c.g2 * r0[1], c.g3 * r0[2], c.g4 * r4]
-        z_dot = np.array([ve0 if integral else 0.0, *p_dot, *w_dot])
+        z_dot = [ve0 if integral else 0.0, *p_dot, *w_dot]
         if not full:
-            return {"u": np.array([u_s, u_u]), "z_dot": z_dot}
-        out = {"u": np.array([u_s, u_u]), "z_dot": z_dot, "q_ur": q_ur, "q_ur_dot": q_ur_d,
+            return [u_s, u_u], z_dot, {}
+        out = {"q_ur": q_ur, "q_ur_dot": q_ur_d,
                "q_ur_ddot": q_ur_dd, "e_s": es0, "e_e": ee0, "ed_s": es1, "ed_e": ee1,
                "e_rs": ers0, "e_re": ere0, "e_ru": e_ru, "q_er": q_er, "p_hat": np.array(ph),
                "lambda_s": Ls[0]}
         if lyapunov:
             e_r = np.array([ers0, ere0, e_ru])
             eps = np.array([0.0, q_er - q1, q_ur - q2])
-            V = 0.5 * e_r @ self.model.mass_matrix(q) @ e_r + 0.5 * eps @ c.stiffness @ eps
+            V = 0.5 * e_r @ self.model.mass_matrix(np.array(q)) @ e_r + 0.5 * eps @ c.stiffness @ eps
             if adapt:
                 V += 0.5 * float(np.sum((np.array(ph) - c.parameters) ** 2 / self._gam))
             out["V"] = V
-        return out
+        return [u_s, u_u], z_dot, out
 
     def _motor_reference_derivatives(self, jd: list, Ls: Coefficients, Le: Coefficients, q: tuple,
                                      v: tuple, z0: float, ph: list, rs0: float, re0: float,
@@ -698,6 +705,13 @@ class AdaptiveCTCRC:
                 return 0.0, 0.0
             v = self._samples[next(reversed(self._samples))]
         return v[1], v[2]
+
+    def evaluate_floats(self, t: float, q: list[float], qd: list[float],
+                        z: list[float]) -> tuple[list[float], list[float]]:
+        """``evaluate`` on floats (the closed loop's float route; a pure function of its arguments unless
+        the derivatives are numerical, which the loop samples instead)."""
+        u, z_dot, _ = self._law(t, q, qd, z, False, False)
+        return u, z_dot
 
     def evaluate(self, t: float, q: np.ndarray, qd: np.ndarray, z: np.ndarray) -> ControlOutput:
         """Inputs [F, M] and z' = [q_er', p^']."""

@@ -51,6 +51,15 @@ class Model(Protocol):
 
 
 @runtime_checkable
+class FloatDynamics(Protocol):
+    """A model whose forward dynamics is written on Python floats (the closed loop's float route: one
+    conversion of the state per evaluation); ``accelerations`` gives the same floats as an array."""
+
+    def accelerations_floats(self, q: list[float], qd: list[float], u: list[float]) -> list[float]:
+        """q'' at (q, q', u), each a list of n, n, m floats."""
+
+
+@runtime_checkable
 class BatchedDynamics(Protocol):
     """A model that evaluates its forward dynamics on a stack of states at once (an implicit solver's
     finite-difference Jacobian: all columns in one call)."""

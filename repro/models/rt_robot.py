@@ -138,15 +138,21 @@ class RTRobot(MechanicalModel):
         q_s'' = (F + mu q_e'^2 - b_s q_s') / p1,
         q_e'' = -(2 mu q_s' q_e' + b_e q_e' + k (q_e - q_u)) / M_ee,
         q_u'' = (M - b_u q_u' + k (q_e - q_u)) / p4."""
-        qs, qe, qu = np.asarray(q, dtype=float)[:3].tolist()
-        vs, ve, vu = np.asarray(qd, dtype=float)[:3].tolist()
-        f, m = np.asarray(u, dtype=float)[:2].tolist()
+        return np.array(self.accelerations_floats(np.asarray(q, dtype=float)[:3].tolist(),
+                                                  np.asarray(qd, dtype=float)[:3].tolist(),
+                                                  np.asarray(u, dtype=float)[:2].tolist()))
+
+    def accelerations_floats(self, q: list[float], qd: list[float], u: list[float]) -> list[float]:
+        """``accelerations`` on Python floats (the closed loop's float route)."""
+        qs, qe, qu = q[:3]
+        vs, ve, vu = qd[:3]
+        f, m = u[:2]
         mu = self.p1 * qs - self.p2
         m_ee = self.p1 * qs * qs - 2.0 * self.p2 * qs + self.p3
         spring = self.k * (qe - qu)
-        return np.array([(f + mu * ve * ve - self.b_s * vs) / self.p1,
-                         -(2.0 * mu * vs * ve + self.b_e * ve + spring) / m_ee,
-                         (m - self.b_u * vu + spring) / self.p4])
+        return [(f + mu * ve * ve - self.b_s * vs) / self.p1,
+                -(2.0 * mu * vs * ve + self.b_e * ve + spring) / m_ee,
+                (m - self.b_u * vu + spring) / self.p4]
 
     def input_matrix(self, q: np.ndarray) -> np.ndarray:
         """H (3 x 2): F on q_s, motor torque M on q_u; q_e is not actuated."""
