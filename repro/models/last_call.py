@@ -23,7 +23,7 @@ def _copied(value: Any) -> Any:
     if isinstance(value, np.ndarray):
         return value.copy()
     if isinstance(value, tuple):
-        return tuple(_copied(v) for v in value)
+        return tuple([_copied(v) for v in value])
     return value
 
 
@@ -33,8 +33,8 @@ def last_call(method: F) -> F:
 
     @functools.wraps(method)
     def wrapper(self: Any, *args: Any) -> Any:
-        arrays = tuple(np.asarray(a, dtype=float) for a in args)
-        key = tuple((a.shape, a.tobytes()) for a in arrays)
+        arrays = [np.asarray(a, dtype=float) for a in args]  # (lists, not generators: this runs at every call)
+        key = [(a.shape, a.tobytes()) for a in arrays]
         last = self.__dict__.get(slot)
         if last is None or last[0] != key:
             last = (key, method(self, *arrays))
