@@ -2,7 +2,9 @@
 
 State x = [q, q', z] (plant coordinates, velocities, controller state). The controller is evaluated once
 per distinct (t, x) (the integrators ask for the input and, under a zero-order hold, for z' at the same
-point).
+point), except on the float route: a law and a model written on Python floats (``FloatLaw``,
+``FloatDynamics``; a pure law, no plant effects) are evaluated on the floats of x, converted once, which
+gives the same floats as the array route and costs less than the cache.
 
 Optional ``plant`` effects (``repro.plant.PlantEffects``: measurement noise, actuator saturation, Coulomb
 friction) sit between the controller and the model; without them the loop is exactly model + controller.
@@ -32,8 +34,8 @@ class ClosedLoop:
         self.n_x = 2 * self.n + self.n_z
         self.n_u = int(model.m)
         self._last: tuple[float, bytes, ControlOutput] | None = None
-        # the float route of loop_dynamics: a law and a model written on floats, nothing in between, and a
-        # law that keeps no samples (then evaluate_floats is a pure function: no cache of the input needed)
+        # the float route of loop_dynamics and dynamics: a law and a model written on floats, nothing in
+        # between, and a law that keeps no samples (evaluate_floats is then a pure function: no cache needed)
         self.float_route: tuple[FloatLaw, FloatDynamics] | None = None
         if (self.plant is None and not controller.needs_hold and isinstance(model, FloatDynamics)
                 and isinstance(controller, FloatLaw)):
@@ -71,8 +73,15 @@ class ClosedLoop:
         return u if self.plant is None else self.plant.applied(u)
 
     def dynamics(self, t: float, x: np.ndarray, u: np.ndarray) -> np.ndarray:
-        """[q', q'', z'] with the plant driven by u."""
+        """[q', q'', z'] with the plant driven by u (on the floats of x for a float route: the same floats)."""
         x = np.asarray(x, dtype=float)
+        if self.float_route is not None:
+            law, model = self.float_route
+            n, xs = self.n, x.tolist()
+            q_f, qd_f = xs[:n], xs[n:2 * n]
+            z_dot_f = law.evaluate_floats(t, q_f, qd_f, xs[2 * n:])[1] if self.n_z else []
+            return np.array(qd_f + model.accelerations_floats(q_f, qd_f, np.asarray(u, dtype=float).tolist())
+                            + z_dot_f)
         q, qd, z = self.split(x)
         qdd = self.model.accelerations(q, qd, u)
         if self.plant is not None and self.plant.has_friction:

@@ -33,13 +33,15 @@ LOOPS = {
 
 @pytest.mark.parametrize("name", sorted(LOOPS))
 def test_loop_dynamics_is_dynamics_of_control_to_the_bit(name: str) -> None:
-    """``loop_dynamics(t, x)`` gives the floats of ``dynamics(t, x, control(t, x))`` (a continuous run's
-    Result does not change), at states around the initial one, each point asked twice (the input's cache),
-    with one loop per route so that neither route sees the other's cache; the CTCRC loops without plant
-    effects take the float route (``FloatLaw``, ``FloatDynamics``), the others the fused array route."""
+    """``loop_dynamics(t, x)`` gives the floats of ``dynamics(t, x, control(t, x))`` on the array route, and
+    so does ``dynamics`` under a held input (a run's Result does not change), at states around the initial
+    one, each point asked twice (the input's cache), with one loop per route so that neither route sees the
+    other's cache; the CTCRC loops without plant effects take the float route (``FloatLaw``,
+    ``FloatDynamics``), the others the fused array route."""
     build, floats = LOOPS[name]
     fused, split = build(), build()
     assert (fused.float_route is not None) == floats
+    split.float_route = None  # the array route: evaluate, accelerations, concatenate
     q0, qd0 = fused.controller.desired_state(0.3)
     x0 = fused.initial_state(0.3, q0, qd0)
     split.initial_state(0.3, q0, qd0)
@@ -49,3 +51,5 @@ def test_loop_dynamics_is_dynamics_of_control_to_the_bit(name: str) -> None:
         x = x0 + 0.05 * rng.standard_normal(x0.size)
         for _ in range(2):
             np.testing.assert_array_equal(fused.loop_dynamics(t, x), split.dynamics(t, x, split.control(t, x)))
+        u = rng.standard_normal(fused.n_u)  # a held input (zero-order hold): dynamics alone
+        np.testing.assert_array_equal(fused.dynamics(t, x, u), split.dynamics(t, x, u))

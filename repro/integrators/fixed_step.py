@@ -20,7 +20,7 @@ def _checked(dt: float, bound: float) -> None:
 def _field(system: System, hold: bool, u_k: np.ndarray) -> Callable[[float, np.ndarray], np.ndarray]:
     if hold:
         return lambda t, x: system.dynamics(t, x, u_k)
-    return lambda t, x: system.dynamics(t, x, system.control(t, x))
+    return system.loop_dynamics
 
 
 def _run(system: System, x0: np.ndarray, t0: float, t1: float, dt: float, bound: float,
