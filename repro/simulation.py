@@ -79,7 +79,13 @@ class ClosedLoop:
             law, model = self.float_route
             n, xs = self.n, x.tolist()
             q_f, qd_f = xs[:n], xs[n:2 * n]
-            z_dot_f = law.evaluate_floats(t, q_f, qd_f, xs[2 * n:])[1] if self.n_z else []
+            z_dot_f: list[float] = []
+            if self.n_z:  # the sampled input's own z' when x is the sample's state (a first stage)
+                last = self._last
+                if last is not None and last[0] == t and last[1] == x.tobytes():
+                    z_dot_f = last[2].z_dot.tolist()
+                else:
+                    z_dot_f = law.evaluate_floats(t, q_f, qd_f, xs[2 * n:])[1]
             return np.array(qd_f + model.accelerations_floats(q_f, qd_f, np.asarray(u, dtype=float).tolist())
                             + z_dot_f)
         q, qd, z = self.split(x)

@@ -53,3 +53,5 @@ def test_loop_dynamics_is_dynamics_of_control_to_the_bit(name: str) -> None:
             np.testing.assert_array_equal(fused.loop_dynamics(t, x), split.dynamics(t, x, split.control(t, x)))
         u = rng.standard_normal(fused.n_u)  # a held input (zero-order hold): dynamics alone
         np.testing.assert_array_equal(fused.dynamics(t, x, u), split.dynamics(t, x, u))
+        fused.control(t, x)  # the sample's input at this point: dynamics reads its z' (a first stage)
+        np.testing.assert_array_equal(fused.dynamics(t, x, u), split.dynamics(t, x, u))
