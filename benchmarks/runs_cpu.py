@@ -10,7 +10,9 @@ measures the others too) and ``time.perf_counter``. Figures and reports are not 
 checkout to measure (PYTHONPATH), e.g. once on main and once on a branch, with the same ``--only``.
 
 With ``--repeat N`` each run is computed N times and the least CPU is kept (every time is written too):
-on a machine shared with other jobs the least is the closest to the run's own cost.
+on a machine shared with other jobs the least is the closest to the run's own cost. ``--append`` adds the
+times to those already in the label's file, so that two checkouts can be measured in turns (before, after,
+before, after) under the same changing load.
 
 Writes ``benchmarks/runs_<key>_<label>.json`` (per run: id, CPU and wall seconds, simulated seconds,
 evaluations of the dynamics, status) and prints a table, slowest first.
@@ -49,6 +51,8 @@ def main() -> None:
     parser.add_argument("--label", default="now", help="suffix of the JSON file (e.g. before, after)")
     parser.add_argument("--repeat", type=int, default=1,
                         help="compute each run this many times and keep the least CPU (a shared machine)")
+    parser.add_argument("--append", action="store_true",
+                        help="add the times to those of the label's existing file (interleaved checkouts)")
     parser.add_argument("--compare", nargs=2, metavar=("BEFORE", "AFTER"), help="labels of two JSON files")
     args = parser.parse_args()
     if args.compare:
@@ -77,13 +81,15 @@ def main() -> None:
                      "cpu_all_s": [round(c, 3) for c, _ in times], "sim_s": res.sim_s,
                      "evaluations": res.scalars.get("n_evaluations"), "status": res.status})
         print(f"{run.id}: {rows[-1]['cpu_s']:.2f} s CPU", file=sys.stderr, flush=True)
+    path = ROOT / "benchmarks" / f"runs_{args.paper}_{args.label}.json"
+    if args.append and path.exists():
+        rows = appended(json.loads(path.read_text())["runs"], rows)
     load = os.getloadavg()[0] if hasattr(os, "getloadavg") else float("nan")
     out = {"paper": args.paper, "label": args.label,
            "date": datetime.now(timezone.utc).strftime("%Y-%m-%d %H:%M UTC"),
            "machine": {"platform": platform.platform(), "python": platform.python_version(),
                        "cores": os.cpu_count(), "load_at_end": load},
            "total_cpu_s": round(sum(r["cpu_s"] for r in rows), 2), "runs": rows}
-    path = ROOT / "benchmarks" / f"runs_{args.paper}_{args.label}.json"
     path.write_text(json.dumps(out, indent=1) + "\n")
     print(f"| run | CPU [s] | wall [s] | simulated [s] | evaluations |\n|---|---|---|---|---|")
     for r in sorted(rows, key=lambda r: -r["cpu_s"]):
@@ -91,12 +97,26 @@ def main() -> None:
     print(f"\ntotal CPU {out['total_cpu_s']} s over {len(rows)} runs; wrote {path}")
 
 
+def appended(old: list[dict], new: list[dict]) -> list[dict]:
+    """The runs of an earlier file with the new times added (the least CPU and wall kept), and the new runs."""
+    fresh = {r["run"]: r for r in new}
+    rows = []
+    for r in old:
+        n = fresh.pop(r["run"], None)
+        if n is not None:
+            r = {**n, "cpu_s": min(r["cpu_s"], n["cpu_s"]), "wall_s": min(r["wall_s"], n["wall_s"]),
+                 "cpu_all_s": r.get("cpu_all_s", [r["cpu_s"]]) + n["cpu_all_s"]}
+        rows.append(r)
+    return rows + list(fresh.values())
+
+
 def compare(paper: str, before: str, after: str) -> None:
     """The runs of two benchmark files side by side (CPU seconds and their ratio), slowest first."""
     a, b = (json.loads((ROOT / "benchmarks" / f"runs_{paper}_{x}.json").read_text()) for x in (before, after))
     new = {r["run"]: r for r in b["runs"]}
     lines = [f"# {paper}: CPU per run, {before} ({a['date']}) against {after} ({b['date']})", "",
-             "`python benchmarks/runs_cpu.py` (process CPU of each run, computed once, cache off; figures and "
+             "`python benchmarks/runs_cpu.py` (process CPU of each run, the least of its computations, listed as "
+             "`cpu_all_s` in the JSON files; cache off; figures and "
              f"reports not drawn). Load average at the end: {a['machine']['load_at_end']:.1f} ({before}), "
              f"{b['machine']['load_at_end']:.1f} ({after}) on {b['machine']['cores']} cores.", "",
              f"| run | evaluations | {before} CPU [s] | {after} CPU [s] | speed-up |", "|---|---|---|---|---|"]
