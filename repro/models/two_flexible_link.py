@@ -195,10 +195,36 @@ class TwoFlexibleLink(MechanicalModel):
         dZ2[..., 3, 4, :] = -g
         return Z1, Z2, dZ1, dZ2
 
+    def _frame_parts_one(self, q: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+        """``_frame_parts`` at one configuration q (4,): the same entries by the same operations on the same
+        scalars (the same floats, zeros' signs included; tested), the matrices built from their rows instead
+        of entry by entry (an evaluation of the closed loop needs them once)."""
+        md1 = self.modes[0]
+        L1, phi1, dphi1 = self.L[0], md1.phi_L, md1.dphi_L
+        qf1, qf2 = q[2], q[3]
+        delta = q[1] + dphi1 * qf1
+        c, s = np.cos(delta), np.sin(delta)
+        g = [1.0, 1.0, dphi1, 0.0]
+        zero = [0.0, 0.0, 0.0, 0.0]
+        Z1 = np.array([zero, zero, zero, [1.0, 0.0, 0.0, 0.0], [-qf1, 0.0, 0.0, 0.0], [0.0, 0.0, 1.0, 0.0]])
+        dZ1 = np.zeros((4, 6, 4))
+        dZ1[2, 4, 0] = -1.0
+        a00, a10 = s * phi1 * qf1 + c * L1, c * phi1 * qf1 - s * L1  # dA/d delta, column 0
+        Z2 = np.array([[-c * phi1 * qf1 + s * L1, 0.0, s * phi1, 0.0], [a00, 0.0, c * phi1, 0.0], zero, g,
+                       [-qf2 * v for v in g], [0.0, 0.0, 0.0, 1.0]])
+        dA_ddelta = np.array([[a00, 0.0, c * phi1, 0.0], [a10, 0.0, -s * phi1, 0.0]])
+        dZ2 = np.zeros((4, 6, 4))
+        dZ2[:, 0:2, :] = np.array([0.0, 1.0, dphi1, 0.0])[:, None, None] * dA_ddelta
+        dZ2[2, 0, 0] += -c * phi1  # explicit q_f1 in u
+        dZ2[2, 1, 0] += s * phi1
+        dZ2[3, 4, :] = [-v for v in g]
+        return Z1, Z2, dZ1, dZ2
+
     @last_call
     def _frames(self, q: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
-        """``_frame_parts`` at one q or a stack, kept for the last q (M and dM/dq share them)."""
-        return self._frame_parts(q)
+        """``_frame_parts`` at one q (``_frame_parts_one``) or a stack, kept for the last q (M and dM/dq
+        share them)."""
+        return self._frame_parts_one(q) if q.shape == (4,) else self._frame_parts(q)
 
     @last_call
     def mass_matrix(self, q: np.ndarray) -> np.ndarray:

@@ -48,6 +48,21 @@ def test_mass_matrix_symmetric_positive_definite(model: TwoFlexibleLink) -> None
         assert np.linalg.eigvalsh(M).min() > 0
 
 
+@pytest.mark.parametrize("EI", [10.0, 1.0e4])
+def test_frames_of_one_configuration_are_those_of_a_stack_to_the_bit(EI: float) -> None:
+    """``_frame_parts_one`` gives ``_frame_parts``'s floats (the signs of zeros too) at random states, zero
+    and negative deflections among them: M, dM/dq and C of a simulation are unchanged."""
+    model = TwoFlexibleLink(EI=EI)
+    rng = np.random.default_rng(11)
+    states = [rng.uniform(-2.0, 2.0, 4) * [1.0, 1.0, 0.05, 0.05] for _ in range(200)]
+    states += [np.zeros(4), np.array([0.3, -1.2, 0.0, -0.0]), np.array([-0.1, 0.4, -0.02, 0.0])]
+    for q in states:
+        for one, stack in zip(model._frame_parts_one(q), model._frame_parts(q)):
+            assert one.shape == stack.shape
+            np.testing.assert_array_equal(one, stack)
+            np.testing.assert_array_equal(np.signbit(one), np.signbit(stack))
+
+
 def test_kinetic_energy_matches_direct_quadrature(model: TwoFlexibleLink) -> None:
     """T = 1/2 q'^T M q' equals the kinetic energy summed body by body from the kinematics ``point``
     (velocities by central differences, link integrals by Gauss quadrature): an independent
