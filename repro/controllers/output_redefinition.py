@@ -187,16 +187,21 @@ class OutputRedefinition(ContinuousLaw):
             Mt = M[2:, 2:] - M[2:, :2] * a[None, :]
             qf_dd = -np.linalg.solve(Mt, M[2:, :2] @ u + c[2:] + elastic)
             return M[:2, :2] @ (u - a * qf_dd) + M[:2, 2:] @ qf_dd + c[:2]
-        m1, m2 = M[2, 2] - a[0] * M[2, 0], M[3, 3] - a[1] * M[3, 1]
+        # the scalar laws on Python floats (the same operations as on numpy's scalars, with less overhead)
+        (M00, M01, M02, _), (M10, M11, _, M13), (M20, M21, M22, _), (M30, M31, _, M33) = M.tolist()
+        a0, a1 = a.tolist()
+        c0, c1, c2, c3 = c.tolist()
+        el0, el1 = elastic.tolist()
+        u0, u1 = np.asarray(u, dtype=float).tolist()
+        o0, o1 = np.asarray(qdd_other, dtype=float).tolist()
+        m1, m2 = M22 - a0 * M20, M33 - a1 * M31
         if min(abs(m1), abs(m2)) < 1e-12:
             raise ZeroDivisionError(f"alpha makes M33 - a1 M31 = {m1:.3g} or M44 - a2 M42 = {m2:.3g} vanish "
                                     "(the singular weights of eqs. 25, 34)")
-        g1 = (M[0, 2] - a[0] * M[0, 0]) / m1
-        g2 = (M[1, 3] - a[1] * M[1, 1]) / m2
-        tau1 = ((M[0, 0] - g1 * M[2, 0]) * u[0] + (M[0, 1] - g1 * M[2, 1]) * qdd_other[1] + c[0]
-                - g1 * c[2] - g1 * elastic[0])
-        tau2 = ((M[1, 0] - g2 * M[3, 0]) * qdd_other[0] + (M[1, 1] - g2 * M[3, 1]) * u[1] + c[1]
-                - g2 * c[3] - g2 * elastic[1])
+        g1 = (M02 - a0 * M00) / m1
+        g2 = (M13 - a1 * M11) / m2
+        tau1 = (M00 - g1 * M20) * u0 + (M01 - g1 * M21) * o1 + c0 - g1 * c2 - g1 * el0
+        tau2 = (M10 - g2 * M30) * o0 + (M11 - g2 * M31) * u1 + c1 - g2 * c3 - g2 * el1
         return np.array([tau1, tau2])
 
     def batched_torques(self, t: float, q: np.ndarray, qd: np.ndarray) -> np.ndarray:

@@ -38,6 +38,28 @@ def test_exact_coupling_gives_y_ddot_equal_u(controller: OutputRedefinition) -> 
         assert_allclose(qdd[:2] + a * qdd[2:], u, rtol=1e-9, atol=1e-9)
 
 
+def test_hierarchical_torque_is_eqs_26_35_on_numpy_scalars_to_the_bit(controller: OutputRedefinition) -> None:
+    """The law on Python floats gives the floats of (26), (35) written on the entries of numpy's arrays
+    (the former route: a simulation's Result does not change)."""
+    model = controller.model
+    a = controller.weights
+    Kf, Df = np.diag(model.stiffness_matrix())[2:], np.diag(model.damping_matrix())[2:]
+    rng = np.random.default_rng(5)
+    for _ in range(50):
+        q, qd = random_state(rng)
+        u, other = rng.uniform(-5.0, 5.0, 2), rng.uniform(-3.0, 3.0, 2)
+        M = model.mass_matrix(q)
+        c = model.coriolis_matrix(q, qd) @ qd
+        elastic = Kf * q[2:] + Df * qd[2:]
+        g1 = (M[0, 2] - a[0] * M[0, 0]) / (M[2, 2] - a[0] * M[2, 0])
+        g2 = (M[1, 3] - a[1] * M[1, 1]) / (M[3, 3] - a[1] * M[3, 1])
+        tau1 = ((M[0, 0] - g1 * M[2, 0]) * u[0] + (M[0, 1] - g1 * M[2, 1]) * other[1] + c[0]
+                - g1 * c[2] - g1 * elastic[0])
+        tau2 = ((M[1, 0] - g2 * M[3, 0]) * other[0] + (M[1, 1] - g2 * M[3, 1]) * u[1] + c[1]
+                - g2 * c[3] - g2 * elastic[1])
+        np.testing.assert_array_equal(controller.linearising_torque(q, qd, u, other), [tau1, tau2])
+
+
 @pytest.mark.parametrize("link", [1, 2])
 def test_hierarchical_law_linearises_its_link_when_the_other_is_on_its_desired_motion(
         controller: OutputRedefinition, link: int) -> None:
