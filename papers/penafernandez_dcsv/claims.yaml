@@ -130,7 +130,7 @@
     max |q1' - theta1'|/sqrt(2) (the physical rate mismatch of joint 1) of aux16 over aux16N, CASE 2
     ('orders of magnitude' read as >= 1e2). Fails (1.40; rho_frozen 1.00): the mismatch is set by the spring and the torque
     joint 1 must transmit, which the MPC barely changes; no declared alternative rescues it (NOTES.md).
-    The printed formula read literally does not drop either (violation_printed_formula_drop_case1)
+    The printed formula read literally gives rounding only (violation_printed_formula_drop_case1)
   controls:
     - id: rigid_arm
       overrides: [model.K=1.0e11, model.C=1.0e4, integrator=radau_hold]
@@ -148,8 +148,8 @@
   note: >-
     physical rate mismatch |q1' - theta1'|/sqrt(2); fig. 6a's axis (0 to ~6e-6) read as order 1e-6.
     Fails: with K = 1e11 N m/rad it is ~1.6e-12 rad/s for every controller (the deflection is tau/K); no
-    declared alternative rescues it. The printed formula evaluated literally gives 8.9e-7 here (rho_frozen 1.6e-6)
-    (violation_printed_formula_scale_aux16_case1), rounding of a quantity zero by construction
+    declared alternative rescues it. The printed formula evaluated literally gives rounding of a quantity
+    zero by construction here (violation_printed_formula_scale_aux16_case1)
   controls:
     - id: case2_spring
       overrides: [model.K=9.025, model.C=6.650, integrator=rk4]
@@ -192,63 +192,46 @@
       why: "the other case's spring (the two cases are drawn on one axis in fig. 6b)"
 - id: violation_printed_formula_drop_case1
   figure: fig6
-  experiments: [aux16_case1, aux16N_case1]
-  statement: "the scale in Fig. 6b (1e-10) is lower than in Fig. 6a (1e-6): epsilon changed from order 1e-6 to 1e-10"
-  metric: printed_violation_ratio
-  args: {numerator: aux16_case1, denominator: aux16N_case1}
+  experiments: []
+  statement: "the scale in Fig. 6b (1e-10) is lower than in Fig. 6a (1e-6), read as the printed A(q) evaluated literally"
   paper: 1.0e4
   unit: "-"
-  tolerance: {range: [100.0, null]}
   source: sec. V, fig. 6; A(q) of sec. II item (ii)
-  note: >-
-    the printed A(q) = (I - S_b (S_b^T S_b)^-1 S_b^T) S_b (S_b^T S_b)^-1 evaluated literally in double
-    precision (S_b = J_b^-1; the exactly singular start left out): max of aux16 over that of aux16N,
-    CASE 1. The formula is zero by construction, so its values are rounding that grows with cond(J_b)
-    (1e10-1e12 in the first samples, 1e3-1e4 later: the wrist stays near its singularity); fails (0.31; rho_frozen 0.24)
-    under every declared alternative: rounding does not follow the controller. Under the control the ratio is
-    one rounding over another and its verdict follows the floating-point order: it was 5.1e16 (pass) and became
-    0.20 (fail) when issue 20 changed the LP data's and the model terms' order of operations at the 1e-15 level
-  controls:
-    - id: case2_spring
-      overrides: [model.K=9.025, model.C=6.650, integrator=rk4]
-      why: "the other case (fig. 6 draws both on one axis)"
+  status: not-reproducible
+  reason: >-
+    the printed A(q) = (I - S_b (S_b^T S_b)^-1 S_b^T) S_b (S_b^T S_b)^-1 (S_b = J_b^-1) is zero by
+    construction, so ||A^T q'|| evaluated in floating point is rounding, largest next to the singular
+    start (cond(J_b) 1e10-1e12); its size follows the order of operations of our code, not the controller.
+    Measured as a claim (aux16 over aux16N, CASE 1, >= 100 to pass) it went 0.24 -> 0.31 -> 0.047 and its
+    CASE 2 control 5.1e16 -> 0.20 -> 4.4 across changes that moved every physical signal by < 3e-7
+    relative (issue 20: the model terms' order, the LP map, Clarabel's iterative refinement): no verdict
+    on it could mean anything. Fig. 6 still draws the series (NOTES.md, "Claims on rounding")
 - id: violation_printed_formula_scale_aux16_case1
   figure: fig6
-  experiments: [aux16_case1]
+  experiments: []
   statement: "aux16: ||A^T(q) q'||_inf of order 1e-6 (fig. 6a), the printed A(q) evaluated as written"
-  metric: printed_violation_max
-  args: {experiment: aux16_case1}
   paper: 1.0e-6
   unit: rad/s
-  tolerance: {range: [1.0e-7, 1.0e-5]}
   source: fig. 6a; A(q) of sec. II item (ii)
-  note: >-
-    passes (8.9e-7 rad/s; rho_frozen 1.6e-6) but as rounding: the maximum comes from the first samples after the singular
-    start (t = 0.02 s, cond(J_b) ~ 1e12; 1e-13 to 1e-11 once the arm has left it); the CASE 2 run gives
-    1.9e-5 (control case2_spring), and it flips with inputs that do not touch the kinematics (T_s = 20 ms:
-    8.7e-8; R = 1: 1.8e-5). The paper's order 1e-6 is consistent with rounding of this kind; it says
-    nothing about the flexibility. The control's value is itself rounding: 1.2e12 (fail) before issue 20's
-    faster model terms and LP map, 4.9e-6 (pass, so the claim is now weak) after, with every physical
-    signal equal to 1e-9
-  controls:
-    - id: case2_spring
-      overrides: [model.K=9.025, model.C=6.650, integrator=rk4]
-      why: "the other case (fig. 6a draws both on one axis at 1e-6)"
+  status: not-reproducible
+  reason: >-
+    rounding of a quantity zero by construction (violation_printed_formula_drop_case1): measured as a
+    claim in [1e-7, 1e-5] it gave 1.6e-6, 8.9e-7, 9.4e-7 (pass) and its CASE 2 control 1.2e12, 4.9e-6,
+    3.0e-5, so its verdict went reproduced -> weak -> reproduced with our floating-point order alone; it
+    also flipped with inputs that do not touch the kinematics (T_s = 20 ms: 8.7e-8; R = 1: 1.8e-5). The
+    paper's order 1e-6 is consistent with rounding of this kind and says nothing about the flexibility
 - id: violation_printed_formula_scale_aux16N_case1
   figure: fig6
-  experiments: [aux16N_case1]
+  experiments: []
   statement: "aux16N: ||A^T(q) q'||_inf of order 1e-10 (fig. 6b), the printed A(q) evaluated as written"
-  metric: printed_violation_max
-  args: {experiment: aux16N_case1}
   paper: 1.0e-10
   unit: rad/s
-  tolerance: {range: [1.0e-11, 1.0e-9]}
   source: fig. 6b; A(q) of sec. II item (ii)
-  note: "fails (2.9e-6 rad/s; rho_frozen 6.6e-6) under every declared alternative of the first pass: the rounding near the singular start is as large as for aux16"
-  controls:
-    - id: case2_spring
-      overrides: [model.K=9.025, model.C=6.650, integrator=rk4]
-      why: "the other case (fig. 6b draws both on one axis at 1e-10)"
+  status: not-reproducible
+  reason: >-
+    rounding of a quantity zero by construction (violation_printed_formula_drop_case1): measured as a
+    claim in [1e-11, 1e-9] it gave 6.6e-6, 2.9e-6, 2.0e-5 (fail) as our order of operations changed; a
+    fail of rounding against the paper's rounding is no evidence either way
 - id: polya_certificate_exists
   figure: polya
   experiments: [polya]

@@ -21,9 +21,10 @@ come from cvxpy's ``var_id_to_col``.
 
 Solvers (:class:`LPSolver`), each built once and re-solved per step:
 
-* :class:`ClarabelLP` -- Clarabel's own API with the settings cvxpy passes (the defaults, quiet), the
-  data updated in place (``DefaultSolver.update`` with the new values) when Clarabel allows it (it does
-  unless presolve or chordal decomposition changed the problem), else a new solver object;
+* :class:`ClarabelLP` -- Clarabel's own API with the settings cvxpy passes (the defaults, quiet, and
+  :data:`CLARABEL_OPTIONS`), the data updated in place (``DefaultSolver.update`` with the new values)
+  when Clarabel allows it (it does unless presolve or chordal decomposition changed the problem), else a
+  new solver object;
 * :class:`HighsLP` -- HiGHS's dual simplex (highspy), restarted each step from the previous step's
   optimal basis (a warm start: a few pivots, often none, instead of a solve from scratch).
 
@@ -40,7 +41,18 @@ from typing import Any, Mapping, Protocol
 import numpy as np
 import scipy.sparse as sp
 
-__all__ = ["ClarabelLP", "CompiledLP", "HighsLP", "LPData", "LPSolution", "LPSolver", "highs_optimum"]
+__all__ = ["CLARABEL_OPTIONS", "ClarabelLP", "CompiledLP", "HighsLP", "LPData", "LPSolution", "LPSolver",
+           "highs_optimum"]
+
+#: Clarabel settings other than its defaults, the same for its own API and for cvxpy's
+#: ``problem.solve(solver="CLARABEL", **CLARABEL_OPTIONS)``. Iterative refinement off: on the MPC's LPs
+#: (equality rows with large prediction entries) refinement never reaches Clarabel's default residual
+#: tolerance (1e-13 relative), so every KKT solve ran its 10 refinement steps, about half (aux16) to
+#: two thirds (aux16N) of the solver's time; without it the iterations are the same (median 19, max 24 on
+#: aux16N) and the optimum is as close to HiGHS's vertex optimum as before (relative gap median 5.4e-8,
+#: max 2.1e-7, against 6.1e-8 and 1.9e-7 with refinement), the first move within 1.5e-7 of the refined
+#: one (|v_0| up to 0.64). Measured on the 201 states of benchmarks/mpc.py; NOTES.md of penafernandez_dcsv.
+CLARABEL_OPTIONS: Mapping[str, Any] = {"iterative_refinement_enable": False}
 
 
 @dataclass(frozen=True)
@@ -178,11 +190,14 @@ class ClarabelLP:
 
     @staticmethod
     def settings() -> Any:
-        """The settings cvxpy passes to Clarabel without options: the defaults, not verbose."""
+        """The settings cvxpy passes to Clarabel with :data:`CLARABEL_OPTIONS`: those, the defaults
+        otherwise, not verbose."""
         import clarabel
 
         s = clarabel.DefaultSettings()
         s.verbose = False
+        for name, value in CLARABEL_OPTIONS.items():
+            setattr(s, name, value)
         return s
 
     def solve(self, data: LPData) -> LPSolution:

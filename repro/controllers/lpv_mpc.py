@@ -44,14 +44,15 @@ Polya weights into ``G_j, g_j`` (:meth:`PolyaLPVMPC.set_step_parameters`) and ge
 sparse product (:meth:`PolyaLPVMPC.lp_data`); no cvxpy call per step. ``controller.solver`` (:data:`SOLVERS`):
 
 * ``clarabel`` (default) -- Clarabel's own API, the solver object kept and its data updated in place,
-  settings as cvxpy passes them (the defaults): the very iterates of the cvxpy path, without its
+  settings as cvxpy passes them (the defaults with iterative refinement off,
+  :data:`repro.analysis.compiled_lp.CLARABEL_OPTIONS`): the very iterates of the cvxpy path, without its
   ~1.5-2.5 ms of per-solve work (tested: v_0 and objective equal to round-off);
 * ``highs`` -- HiGHS's dual simplex restarted from the previous step's optimal basis (a few pivots,
   mostly none): the same optimum (to Clarabel's tolerance; tested), but where the LP's optimal first
   move is not unique (near the stop) a vertex of the optimal face instead of Clarabel's interior
   point, so the closed loop is not the same to the last digit;
-* ``cvxpy`` -- the old path, ``problem.solve(solver="CLARABEL")`` with cvxpy's warm start (its
-  Clarabel solver updated in place), kept for cross-checking.
+* ``cvxpy`` -- the old path, ``problem.solve(solver="CLARABEL")`` (same options) with cvxpy's warm
+  start (its Clarabel solver updated in place), kept for cross-checking.
 
 ``eps_j >= 0`` are rows of the LP rather than a ``nonneg`` attribute: cvxpy projects the values it
 returns for sign-constrained variables onto their sign, so its ``problem.value`` would not be ``c^T y``
@@ -67,7 +68,8 @@ from typing import Any, Sequence
 
 import numpy as np
 
-from repro.analysis.compiled_lp import ClarabelLP, CompiledLP, HighsLP, LPData, LPSolver, highs_optimum
+from repro.analysis.compiled_lp import (CLARABEL_OPTIONS, ClarabelLP, CompiledLP, HighsLP, LPData, LPSolver,
+                                       highs_optimum)
 from repro.analysis.lpv import barycentric, discretize, scheduling_bounds
 from repro.analysis.polya import implied_rows, multinomial, polya_cvxpy_constraints, polya_transform
 from repro.controllers.aux02 import (auxiliary_law, body_jacobian, check_gains, dls_inverse, inner_loop, pose,
@@ -354,7 +356,7 @@ class PolyaLPVMPC:
         if name == "cvxpy":
             for par in self.problem.parameters():
                 par.value = self._values[par.id]
-            self.problem.solve(solver="CLARABEL")
+            self.problem.solve(solver="CLARABEL", **CLARABEL_OPTIONS)
             status = str(self.problem.status)
             if self.x.value is None or status not in ("optimal", "optimal_inaccurate"):
                 raise RuntimeError(f"MPC problem not solved: {status}")

@@ -7,7 +7,7 @@ import numpy as np
 import pytest
 from numpy.testing import assert_allclose
 
-from repro.analysis.compiled_lp import ClarabelLP, CompiledLP, HighsLP, highs_optimum
+from repro.analysis.compiled_lp import CLARABEL_OPTIONS, ClarabelLP, CompiledLP, HighsLP, highs_optimum
 
 
 def _lp() -> tuple[cp.Problem, dict[str, cp.Parameter], cp.Variable]:
@@ -66,7 +66,7 @@ def test_clarabel_native_equals_cvxpys_solve(update: bool, rtol: float) -> None:
     for _ in range(4):
         _load(params, _values(rng))
         sol = solver.solve(comp.data(comp.parameter_vector({par.id: par.value for par in params.values()})))
-        problem.solve(solver=cp.CLARABEL)
+        problem.solve(solver=cp.CLARABEL, **CLARABEL_OPTIONS)
         assert sol.status == "optimal"
         assert_allclose(comp.variable(sol.y, x.id), x.value, rtol=rtol, atol=rtol)
         assert_allclose(sol.objective, problem.value, rtol=rtol)

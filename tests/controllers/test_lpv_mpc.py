@@ -11,7 +11,7 @@ from scipy.optimize import linprog
 from repro.analysis.lpv import combine, discretize
 from repro.analysis.polya import polya_linear_constraints
 from repro.controllers.aux02 import pose
-from repro.analysis.compiled_lp import highs_optimum
+from repro.analysis.compiled_lp import ClarabelLP, highs_optimum
 from repro.controllers.lpv_mpc import (LPVMPC, PolyaLPVMPC, predicted_coefficients,
                                       predicted_coefficients_varying, reference_configurations, scheduled_terms,
                                       simplex_coordinates, simplex_edge, ur5_error_model)
@@ -293,6 +293,39 @@ def test_highs_and_clarabel_agree_on_real_steps(horizon: int, polya_degree: int,
         else:
             assert _optimum_with_first_move(mpc, v_cl) - s_hi["objective"] <= 1e-7 * scale
     assert 0 < unique < len(_REAL_STEPS), unique  # both cases occur on these steps
+
+
+@pytest.mark.parametrize("horizon,polya_degree", [(2, 2), (3, 5)])
+def test_clarabel_without_refinement_is_as_accurate(horizon: int, polya_degree: int, case2_states,
+                                                    monkeypatch: pytest.MonkeyPatch) -> None:
+    """CLARABEL_OPTIONS turns iterative refinement off (it never converged here and took most of the
+    solver's time): on the real steps, the optimum with refinement off is within 1e-6 of HiGHS's as
+    with it on (relative to max(1, |J|); measured <= 3.5e-7 both), the iterations the same within 2,
+    and the refined solver (Clarabel's defaults) differs from it by at most 1e-6 in the objective."""
+    t, x = case2_states
+    ctrl = LPVMPC(UR5Flexible(), LineSE3(), horizon=horizon, polya_degree=polya_degree)
+    plain, refined = ClarabelLP(), ClarabelLP()
+    assert plain.settings().iterative_refinement_enable is False
+    monkeypatch.setattr(refined, "settings", lambda: _clarabel_defaults())
+    for k in _REAL_STEPS:
+        _load_step(ctrl, float(t[k]), x[k])
+        data = ctrl.problem.lp_data()
+        a, b, best = plain.solve(data), refined.solve(data), highs_optimum(data)
+        scale = max(1.0, abs(best))
+        assert a.status == b.status == "optimal"
+        assert abs(a.objective - best) <= 1e-6 * scale and abs(b.objective - best) <= 1e-6 * scale
+        assert abs(a.objective - b.objective) <= 1e-6 * scale
+        assert abs(a.iterations - b.iterations) <= 2
+
+
+def _clarabel_defaults():
+    """Clarabel's own defaults, quiet (iterative refinement on)."""
+    import clarabel
+
+    s = clarabel.DefaultSettings()
+    s.verbose = False
+    assert s.iterative_refinement_enable is True
+    return s
 
 
 def test_highs_warm_start_gives_the_cold_optimum_on_real_steps(case2_states) -> None:

@@ -61,7 +61,8 @@ def _stored_precision(x: np.ndarray) -> np.ndarray:
 def printed_violation_series(res: Result) -> np.ndarray:
     """Per sample of a run, ||A^T(q) q'||_inf with the printed A(q) evaluated literally
     (:func:`printed_constraint_violation`) on the states as stored (10 digits); NaN where J_b is
-    singular to working precision. Read by the metrics below and by fig. 6."""
+    singular to working precision. Drawn in fig. 6; no claim reads it, the values being rounding of a
+    quantity zero by construction (claims.yaml, violation_printed_formula_*: not reproducible)."""
     import numpy as np
 
     from repro.models.ur5_flexible import UR5Flexible
@@ -74,26 +75,3 @@ def printed_violation_series(res: Result) -> np.ndarray:
     q = _stored_precision(d[[f"q{i}" for i in range(1, 8)]].to_numpy(dtype=float))
     qd = _stored_precision(d[[f"qd{i}" for i in range(1, 7)]].to_numpy(dtype=float))
     return np.array([printed_constraint_violation(model, a, b) for a, b in zip(q, qd)])
-
-
-@metric("printed_violation_max")
-def printed_violation_max(results: Mapping[str, Result], experiment: Experiment) -> float:
-    """Largest finite ||A^T(q) q'||_inf over the run with the printed A(q) evaluated literally (fig. 6,
-    sec. II item ii; :func:`printed_constraint_violation`): the samples where J_b is singular to working
-    precision (cond(J_b) >= 1/eps: the start q = 0 and the next sample) are left out."""
-    import numpy as np
-
-    v = printed_violation_series(need(results, experiment))
-    v = v[np.isfinite(v)]
-    if v.size == 0:
-        raise ValueError(f"{experiment!r}: J_b singular at every sample")
-    return float(v.max())
-
-
-@metric("printed_violation_ratio")
-def printed_violation_ratio(results: Mapping[str, Result], numerator: Experiment, denominator: Experiment) -> float:
-    """:func:`printed_violation_max` of one run over that of another (fig. 6a over fig. 6b)."""
-    den = printed_violation_max(results, denominator)
-    if den == 0.0:
-        raise ValueError(f"printed violation of {denominator!r} is zero")
-    return printed_violation_max(results, numerator) / den

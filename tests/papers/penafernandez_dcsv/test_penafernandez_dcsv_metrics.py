@@ -52,30 +52,27 @@ def test_printed_formula_is_zero_up_to_rounding() -> None:
     assert np.isnan(printed_constraint_violation(model, np.array([0, 0, 1e-18, 0, -5e-19, 0, 0.0]), qd))
 
 
-def test_printed_violation_max_skips_singular_samples_and_ratio() -> None:
-    from repro.papers.penafernandez_dcsv.metrics import printed_violation_max, printed_violation_ratio
+def test_printed_violation_series_marks_singular_samples_and_grows_with_cond() -> None:
+    import numpy as np
+
+    from repro.papers.penafernandez_dcsv.metrics import printed_violation_series
 
     regular = [0.3, -0.8, 1.2, -0.5, 0.9, 0.4, 0.3]
     rates = [0.5, -0.2, 0.7, 0.1, -0.3, 0.2, 0.5]
-    a = _run("a", [[0.0] * 7, regular], [rates, rates])
-    value = printed_violation_max({"a": a}, "a")
-    assert 0.0 <= value < 1e-12
-    with pytest.raises(ValueError, match="singular"):
-        printed_violation_max({"b": _run("b", [[0.0] * 7], [rates])}, "b")
+    v = printed_violation_series(_run("a", [[0.0] * 7, regular], [rates, rates]))
+    assert np.isnan(v[0]) and 0.0 <= v[1] < 1e-12
     near = [0.3, -0.8, 1e-6, -0.5, 0.9, 0.4, 0.3]  # elbow almost stretched: cond(J_b) ~ 1e6
-    c = _run("c", [near], [rates])
-    near_value = printed_violation_max({"c": c}, "c")
-    assert near_value > 1e3 * max(value, 1e-300)  # the rounding grows with cond(J_b)
-    assert printed_violation_ratio({"c": c, "d": c}, "c", "d") == pytest.approx(1.0)
+    near_value = printed_violation_series(_run("c", [near], [rates]))[0]
+    assert near_value > 1e3 * max(v[1], 1e-300)  # the rounding grows with cond(J_b)
 
 
 def test_printed_violation_reads_the_stored_precision() -> None:
-    """The same value from a Result in memory and from its copy with 10 significant digits."""
-    from repro.papers.penafernandez_dcsv.metrics import printed_violation_max
+    """The same values from a Result in memory and from its copy with 10 significant digits."""
+    from repro.papers.penafernandez_dcsv.metrics import printed_violation_series
 
     q = [0.3, -0.8, 1e-4 + 1.234567890123e-13, -0.5, 0.9, 0.4, 0.3]
     rates = [0.5, -0.2, 0.7, 0.1, -0.3, 0.2, 0.5]
     stored = [float(f"{v:.10g}") for v in q]
-    a = printed_violation_max({"a": _run("a", [q], [rates])}, "a")
-    b = printed_violation_max({"b": _run("b", [stored], [rates])}, "b")
-    assert a == b
+    a = printed_violation_series(_run("a", [q], [rates]))
+    b = printed_violation_series(_run("b", [stored], [rates]))
+    assert a[0] == b[0]
