@@ -24,6 +24,6 @@ v_max: 1.0           # [m/s^2, rad/s^2] input polytope U: |v|_inf <= v_max (chos
 dcsv_radii: [5.0, 5.0]   # [N m] DCSV polytope Omega: |K delta|/r1 + |C delta'|/r2 <= 1 (chosen)
 dcsv_weight: 100.0   # penalty of Omega's slack (chosen)
 rho_margin: 0.25     # widening of the scheduling bounds along the task (chosen)
-cross_check: true   # solve each step's LP also with HiGHS (scipy linprog) and log the difference
+cross_check: true   # solve each step's LP also with HiGHS (dual simplex, own warm start) and log the difference
 solver: clarabel     # clarabel (Clarabel's own API on the compiled LP data) | highs (dual simplex, warm
                      # start from the previous basis) | cvxpy (problem.solve with Clarabel, for cross-checking)

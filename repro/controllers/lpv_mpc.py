@@ -68,8 +68,7 @@ from typing import Any, Sequence
 
 import numpy as np
 
-from repro.analysis.compiled_lp import (CLARABEL_OPTIONS, ClarabelLP, CompiledLP, HighsLP, LPData, LPSolver,
-                                       highs_optimum)
+from repro.analysis.compiled_lp import CLARABEL_OPTIONS, ClarabelLP, CompiledLP, HighsLP, LPData, LPSolver
 from repro.analysis.lpv import barycentric, discretize, scheduling_bounds
 from repro.analysis.polya import implied_rows, multinomial, polya_cvxpy_constraints, polya_transform
 from repro.controllers.aux02 import (auxiliary_law, body_jacobian, check_gains, dls_inverse, inner_loop, pose,
@@ -522,7 +521,7 @@ class LPVMPC(ContinuousLaw):
     rho_margin: float = 0.25  # widening of the scheduling bounds along the task (rho_frozen)
     polytope: str = "task_simplex"  # task_simplex | task_nominal | rho_frozen (class docstring)
     n_nodes: int = 6  # vertices of the task simplex (n_theta = 6, as printed)
-    cross_check: bool = False  # also solve each step's LP with HiGHS and log the relative difference
+    cross_check: bool = False  # also solve each step's LP with HiGHS and log the relative difference (evaluate)
     solver: str = "clarabel"  # clarabel | highs | cvxpy (module docstring)
     n_z: int = field(default=0, init=False)
 
@@ -567,6 +566,7 @@ class LPVMPC(ContinuousLaw):
                           self.solver)
         object.__setattr__(self, "_rho_bounds", (lo, hi))
         object.__setattr__(self, "_mpc", mpc)
+        object.__setattr__(self, "_check", HighsLP() if self.cross_check else None)
         object.__setattr__(self, "_R_d", R_d)
         object.__setattr__(self, "log", {})
 
@@ -648,8 +648,11 @@ class LPVMPC(ContinuousLaw):
         tau = d["tau"] + d["dtau_dv"] @ v0  # law (1) is affine in eta
         stats.update({"rho": d["rho"], "lambda1": float(d["lambda"][0]),
                       "v_norm": float(np.max(np.abs(v0))), "step_wall": time.perf_counter() - start})
-        if self.cross_check:  # after the step's timing
-            other = highs_optimum(self._mpc.lp_data())  # type: ignore[attr-defined]
+        if self._check is not None:  # type: ignore[attr-defined]  # after the step's timing
+            # HiGHS's dual simplex on the same LP data, its own solver object restarted from its previous
+            # step's basis (an exact vertex optimum, primal and dual feasible to 1e-10, as a solve from
+            # scratch gives it: tested to 1e-9; ~0.5 ms against ~7 ms for scipy's linprog from scratch)
+            other = self._check.solve(self._mpc.lp_data()).objective  # type: ignore[attr-defined]
             stats["highs_rel_diff"] = abs(other - stats["objective"]) / max(1.0, abs(stats["objective"]))
         self.log[round(float(t), 9)] = stats  # type: ignore[attr-defined]
         return ControlOutput(tau, np.zeros(0))

@@ -196,11 +196,12 @@ def test_ur5_controller_step_matches_highs_and_logs() -> None:
     assert np.isnan(ctrl.signals(0.7, q, qd, np.zeros(0))["mpc_wall"])
 
 
-@pytest.mark.parametrize("solver,rtol", [("clarabel", 1e-6), ("highs", 1e-9)])
-def test_every_step_of_a_closed_loop_agrees_with_highs(solver: str, rtol: float) -> None:
-    """aux16N on CASE 2 for 0.1 s (RK4, 10 ms hold): each step's LP optimum against HiGHS from scratch
-    (scipy's linprog, the per-step cross-check). Clarabel (interior point, tolerances 1e-8) within 1e-6;
-    the warm-started HiGHS, a simplex vertex of the same LP, within 1e-9."""
+def test_every_step_of_a_closed_loop_agrees_with_highs() -> None:
+    """aux16N on CASE 2 for 0.1 s (RK4, 10 ms hold): each step's Clarabel optimum (interior point,
+    tolerances 1e-8) against the per-step cross-check (HiGHS's dual simplex, its own warm start), within
+    1e-6, and not identical (two solvers). That the warm-started HiGHS gives the optimum of a solve from
+    scratch is tested below on 30 real steps (rtol 1e-9)."""
+    solver, rtol = "clarabel", 1e-6
     from repro.integrators import RK4
     from repro.simulation import ClosedLoop
 
@@ -209,7 +210,8 @@ def test_every_step_of_a_closed_loop_agrees_with_highs(solver: str, rtol: float)
     loop = ClosedLoop(model, ctrl)
     sol = RK4(dt=0.01).integrate(loop, loop.initial_state(0.0, *ctrl.desired_state(0.0)), 0.0, 0.1)
     assert sol.status == "ok" and len(ctrl.log) == 11
-    assert max(s["highs_rel_diff"] for s in ctrl.log.values()) < rtol
+    diffs = [s["highs_rel_diff"] for s in ctrl.log.values()]
+    assert max(diffs) < rtol and max(diffs) > 0.0
 
 
 @pytest.fixture(scope="module")
