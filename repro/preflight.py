@@ -1,7 +1,8 @@
 """Checks before any work: the command line composes, and the output folders can be written.
 
-``check_overrides`` composes a sweep's overrides with Hydra's compose API, exactly as ``hydra.main`` is
-about to (every job, before the first starts); a single run's are only parsed (``check_syntax``), since
+``check_overrides`` composes a sweep's overrides with Hydra's compose API, as ``hydra.main`` is about to
+(every job, before the first starts: the first in full, the others' swept values applied to a copy of it
+by Hydra's own override step where they are plain values); a single run's are only parsed (``check_syntax``), since
 ``hydra.main`` composes them at once and the command line maps its errors the same way. Both turn Hydra's and OmegaConf's multi-line errors
 into one ``UserError`` line that names the key: ``model.k=abc``, ``model.kk=1``, ``~model.k``,
 ``integrator=nosuch``, ``cache=maybe``, ``experiment=fig3,fig4`` without ``-m`` all exit 2 before any
@@ -14,12 +15,15 @@ from __future__ import annotations
 import os
 import tempfile
 from pathlib import Path
-from typing import Iterable
+from typing import TYPE_CHECKING, Iterable
 
 from omegaconf import DictConfig
 from omegaconf.errors import ConfigAttributeError, ConfigKeyError
 
 from repro.errors import UserError, one_line
+
+if TYPE_CHECKING:
+    from hydra.core.override_parser.types import Override
 
 #: a sweep with more jobs than this is checked value by value (each swept value once) instead of job by job
 MAX_JOBS_CHECKED = 16
@@ -132,19 +136,66 @@ def check_syntax(overrides: list[str]) -> None:
 
 def check_overrides(conf_dir: Path, overrides: list[str], multirun: bool, config_name: str = "config") -> None:
     """Compose ``overrides`` (each job of a sweep) as ``hydra.main`` will; a UserError naming the key and
-    what exists when one does not compose."""
+    what exists when one does not compose.
+
+    A sweep's jobs differ only in their swept values: the first job is composed by Hydra, and the values
+    in which another job differs from it are applied to a copy by Hydra's own override step (what its
+    compose does after the defaults) when they are plain values (not a group, ``hydra.*``, a dict,
+    ``+``/``~``, nor a key another override also sets). Any other job, and any job that step refuses, is
+    composed in full, so that a refusal and its message are always those of Hydra's compose (a 4-value
+    sweep: 0.3 s instead of 1 s; Hydra's sweeper still composes each job once more before the first
+    starts)."""
     from hydra import compose, initialize_config_dir
     from hydra.errors import HydraException
     from omegaconf.errors import OmegaConfBaseException
 
     jobs = jobs_to_check(overrides, multirun)
+    first: tuple[list[str], DictConfig] | None = None
     with initialize_config_dir(str(conf_dir), version_base=None):
         for job in jobs:
+            if first is not None and _values_apply(*first, job):
+                continue
             try:
-                compose(config_name=config_name, overrides=job, return_hydra_config=True)
+                cfg = compose(config_name=config_name, overrides=job, return_hydra_config=True)
             except (HydraException, OmegaConfBaseException) as exc:
                 prefix = f"sweep job {' '.join(job)}: " if multirun and len(jobs) > 1 else ""
                 raise UserError(prefix + hydra_message(exc)) from None
+            first = first or (job, cfg)
+
+
+def _values_apply(first: list[str], composed: DictConfig, job: list[str]) -> bool:
+    """Whether the overrides in which ``job`` differs from the first job ``first`` (composed: ``composed``)
+    are plain values that Hydra's override step applies to a copy of ``composed`` without an error; False:
+    compose the job in full."""
+    import copy
+
+    from hydra._internal.config_loader_impl import ConfigLoaderImpl
+    from hydra.core.override_parser.types import ValueType
+    from hydra.errors import HydraException
+    from omegaconf.errors import OmegaConfBaseException
+
+    if len(job) != len(first):
+        return False
+    differ = [i for i in range(len(job)) if job[i] != first[i]]
+    parsed = _parse([job[i] for i in differ])
+    others = [job[i].split("=", 1)[0].lstrip("+~") for i in range(len(job)) if i not in differ]
+    groups = set(composed.hydra.runtime.choices.keys())
+
+    def plain(override: Override) -> bool:
+        key = str(override.key_or_group)
+        overlaps = any(k == key or k.startswith(key + ".") or key.startswith(k + ".") for k in others)
+        return (override.value_type is ValueType.ELEMENT and override.package is None
+                and not (override.is_delete() or override.is_add() or override.is_force_add())
+                and not isinstance(override.value(), dict) and not key.startswith("hydra")
+                and "/" not in key and key not in groups and not overlaps)
+
+    if not all(plain(o) for o in parsed):
+        return False
+    try:
+        ConfigLoaderImpl._apply_overrides_to_config(parsed, copy.deepcopy(composed))
+    except (HydraException, OmegaConfBaseException):
+        return False
+    return True
 
 
 def check_writable_dir(key: str, path: str | Path) -> None:
