@@ -204,6 +204,21 @@ def gather_interrupted() -> int | None:
     return len(gather(sweep.folder, list(sweep.swept)))
 
 
+def release_joblib_workers(launcher: DictConfig) -> None:
+    """When the sweep's jobs ran on the joblib launcher's worker processes: stop them now that every job
+    has returned. loky keeps its workers for a next call, and this process's exit otherwise waits for
+    them to end (0.4-0.7 s with a job's modules loaded, after the gather). They are idle, and a job's
+    files, logs and messages are written and flushed before it returns. Nothing for another launcher, nor
+    for ``n_jobs=1`` (joblib runs the jobs in this process then)."""
+    if not str(launcher.get("_target_", "")).endswith(".JoblibLauncher") or launcher.get("n_jobs") == 1:
+        return
+    if "joblib.externals.loky.reusable_executor" not in sys.modules:  # no loky worker was started
+        return
+    from joblib.externals.loky import get_reusable_executor
+
+    get_reusable_executor(reuse=True).shutdown(wait=False, kill_workers=True)
+
+
 class GatherSweep(Callback):
     """Hydra callback: gather the jobs' results when a multirun ends (or, through
     :func:`gather_interrupted`, when it is interrupted).
@@ -217,9 +232,11 @@ class GatherSweep(Callback):
         RUNNING.set(Sweep.of(config))
 
     def on_multirun_end(self, config: DictConfig, **kwargs: Any) -> None:
-        """Write sweep.csv / sweep.png, list the jobs that did not succeed, exit with the worst status."""
+        """Stop the launcher's idle workers (:func:`release_joblib_workers`), write sweep.csv / sweep.png,
+        list the jobs that did not succeed, exit with the worst status."""
         sweep = Sweep.of(config)
         RUNNING.set(None)
+        release_joblib_workers(config.hydra.launcher)
         sweep_dir = sweep.folder
         table = gather(sweep_dir, list(sweep.swept))
         print(f"[repro] sweep: {len(table)} job(s) gathered in {sweep_dir}/sweep.csv", file=sys.stderr)
