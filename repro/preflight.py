@@ -2,8 +2,9 @@
 
 ``check_overrides`` composes a sweep's overrides with Hydra's compose API, as ``hydra.main`` is about to
 (every job, before the first starts: the first in full, the others' swept values applied to a copy of it
-by Hydra's own override step where they are plain values); a single run's are only parsed (``check_syntax``), since
-``hydra.main`` composes them at once and the command line maps its errors the same way. Both turn Hydra's and OmegaConf's multi-line errors
+by Hydra's own override step where they are plain values); a single run's are only parsed
+(``check_syntax``), since ``hydra.main`` composes them at once and the command line maps its errors the
+same way. Both turn Hydra's and OmegaConf's multi-line errors
 into one ``UserError`` line that names the key: ``model.k=abc``, ``model.kk=1``, ``~model.k``,
 ``integrator=nosuch``, ``cache=maybe``, ``experiment=fig3,fig4`` without ``-m`` all exit 2 before any
 work. ``check_writable`` refuses a ``results_dir`` (and, with the cache on, a ``cache_dir``) that cannot be
