@@ -104,8 +104,7 @@ class ClosedLoop:
         x = np.asarray(x, dtype=float)
         n = self.n
         if self.float_route is not None:
-            law, model = self.float_route
-            self.controller.sample(t, x[:n], x[n:2 * n], x[2 * n:])
+            law, model = self.float_route  # a pure law: it keeps no samples (needs_hold is False)
             xs = x.tolist()
             q_f, qd_f = xs[:n], xs[n:2 * n]
             u_f, z_dot_f = law.evaluate_floats(t, q_f, qd_f, xs[2 * n:])

@@ -47,7 +47,8 @@ class Controller(Protocol):
 @runtime_checkable
 class FloatLaw(Protocol):
     """A continuous law written on Python floats, a pure function of (t, q, q', z) (the closed loop's float
-    route: one conversion of the state per evaluation); ``evaluate`` gives the same floats as arrays."""
+    route: one conversion of the state per evaluation, ``sample`` not called, as a law that does not need
+    the hold keeps no samples); ``evaluate`` gives the same floats as arrays."""
 
     def evaluate_floats(self, t: float, q: list[float], qd: list[float],
                         z: list[float]) -> tuple[list[float], list[float]]:
