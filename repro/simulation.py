@@ -2,7 +2,9 @@
 
 State x = [q, q', z] (plant coordinates, velocities, controller state). The controller is evaluated once
 per distinct (t, x) (the integrators ask for the input and, under a zero-order hold, for z' at the same
-point).
+point), except on the float route: a law and a model written on Python floats (``FloatLaw``,
+``FloatDynamics``; a pure law, no plant effects) are evaluated on the floats of x, converted once, which
+gives the same floats as the array route and costs less than the cache.
 
 Optional ``plant`` effects (``repro.plant.PlantEffects``: measurement noise, actuator saturation, Coulomb
 friction) sit between the controller and the model; without them the loop is exactly model + controller.
@@ -14,9 +16,9 @@ from __future__ import annotations
 
 import numpy as np
 
-from repro.controllers.base import BatchedLaw, ControlOutput, Controller
+from repro.controllers.base import BatchedLaw, ControlOutput, Controller, FloatLaw
 from repro.integrators.base import Jacobian
-from repro.models.base import BatchedDynamics, Model
+from repro.models.base import BatchedDynamics, FloatDynamics, Model
 from repro.plant import PlantEffects
 
 
@@ -32,6 +34,12 @@ class ClosedLoop:
         self.n_x = 2 * self.n + self.n_z
         self.n_u = int(model.m)
         self._last: tuple[float, bytes, ControlOutput] | None = None
+        # the float route of loop_dynamics and dynamics: a law and a model written on floats, nothing in
+        # between, and a law that keeps no samples (evaluate_floats is then a pure function: no cache needed)
+        self.float_route: tuple[FloatLaw, FloatDynamics] | None = None
+        if (self.plant is None and not controller.needs_hold and isinstance(model, FloatDynamics)
+                and isinstance(controller, FloatLaw)):
+            self.float_route = (controller, model)
 
     def split(self, x: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
         """(q, q', z) views of a state vector."""
@@ -65,14 +73,51 @@ class ClosedLoop:
         return u if self.plant is None else self.plant.applied(u)
 
     def dynamics(self, t: float, x: np.ndarray, u: np.ndarray) -> np.ndarray:
-        """[q', q'', z'] with the plant driven by u."""
+        """[q', q'', z'] with the plant driven by u (on the floats of x for a float route: the same floats)."""
         x = np.asarray(x, dtype=float)
+        if self.float_route is not None:
+            law, model = self.float_route
+            n, xs = self.n, x.tolist()
+            q_f, qd_f = xs[:n], xs[n:2 * n]
+            z_dot_f: list[float] = []
+            if self.n_z:  # the sampled input's own z' when x is the sample's state (a first stage)
+                last = self._last
+                if last is not None and last[0] == t and last[1] == x.tobytes():
+                    z_dot_f = last[2].z_dot.tolist()
+                else:
+                    z_dot_f = law.evaluate_floats(t, q_f, qd_f, xs[2 * n:])[1]
+            return np.array(qd_f + model.accelerations_floats(q_f, qd_f, np.asarray(u, dtype=float).tolist())
+                            + z_dot_f)
         q, qd, z = self.split(x)
         qdd = self.model.accelerations(q, qd, u)
         if self.plant is not None and self.plant.has_friction:
             qdd = qdd - np.linalg.solve(self.model.mass_matrix(q), self.plant.friction(qd))
         z_dot = self._control(t, x).z_dot if self.n_z else np.zeros(0)
         return np.concatenate([qd, qdd, z_dot])
+
+    def loop_dynamics(self, t: float, x: np.ndarray) -> np.ndarray:
+        """``dynamics(t, x, control(t, x))`` in one pass, for a continuous controller (the input recomputed
+        at every evaluation): the same operations on the same operands, so the same floats (tested), without
+        the second lookup of the input, the repeated conversions and splits of the two calls. A law and a
+        model written on floats (``FloatLaw``, ``FloatDynamics``) are evaluated on the floats of x, converted
+        once."""
+        x = np.asarray(x, dtype=float)
+        n = self.n
+        if self.float_route is not None:
+            law, model = self.float_route  # a pure law: it keeps no samples (needs_hold is False)
+            xs = x.tolist()
+            q_f, qd_f = xs[:n], xs[n:2 * n]
+            u_f, z_dot_f = law.evaluate_floats(t, q_f, qd_f, xs[2 * n:])
+            return np.array(qd_f + model.accelerations_floats(q_f, qd_f, u_f) + z_dot_f)
+        seen = self.measured(t, x)
+        self.controller.sample(t, seen[:n], seen[n:2 * n], seen[2 * n:])
+        out = self._control(t, x, seen)
+        u = out.u if self.plant is None else self.plant.applied(out.u)
+        q, qd = x[:n], x[n:2 * n]
+        qdd = self.model.accelerations(q, qd, u)
+        if self.plant is not None and self.plant.has_friction:
+            qdd = qdd - np.linalg.solve(self.model.mass_matrix(q), self.plant.friction(qd))
+        return np.concatenate([qd, qdd, out.z_dot if self.n_z else np.zeros(0)])
 
     def initial_state(self, t0: float, q0: np.ndarray, qd0: np.ndarray) -> np.ndarray:
         """x(t0) with the controller's own initial state."""
