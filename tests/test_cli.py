@@ -140,11 +140,13 @@ def test_all_papers_and_index(tmp_path: Path) -> None:
 
 
 def test_start_up_imports_no_solver_or_plotting_library() -> None:
-    """``import repro.cli`` (what every command, and every warm run, pays) leaves matplotlib, the ODE
-    solvers and the optimisers to their first use."""
-    heavy = ("matplotlib", "scipy.integrate", "cvxpy", "clarabel", "highspy", "PIL")
-    out = subprocess.run([sys.executable, "-c", "import sys, repro.cli; print(' '.join(m for m in "
-                          f"{heavy!r} if m in sys.modules))"], cwd=ROOT, capture_output=True, text=True,
-                         timeout=120)
+    """``import repro.cli`` and the registration of every buildable class's schema (what every command,
+    and every warm run, pays) leave matplotlib, the ODE solvers, the optimisers and the interpolators
+    (scipy.interpolate loads scipy.optimize: ~0.2 s) to their first use."""
+    heavy = ("matplotlib", "scipy.integrate", "scipy.optimize", "scipy.interpolate", "cvxpy", "clarabel",
+             "highspy", "PIL")
+    code = ("import sys, repro.cli; from repro.config.schema import register; register(); "
+            f"print(' '.join(m for m in {heavy!r} if m in sys.modules))")
+    out = subprocess.run([sys.executable, "-c", code], cwd=ROOT, capture_output=True, text=True, timeout=120)
     assert out.returncode == 0, out.stderr
     assert out.stdout.split() == []

@@ -19,7 +19,6 @@ from typing import Callable
 
 import numpy as np
 from numpy.typing import ArrayLike
-from scipy.integrate import solve_ivp
 
 __all__ = [
     "DEFAULT_STABILITY_TOL",
@@ -129,6 +128,8 @@ def _flow_at(
     """
     out = np.empty((times.size, y0.size), dtype=y0.dtype)
     out[times == t0] = y0
+    from scipy.integrate import solve_ivp  # on first use: not loaded by every command
+
     for mask in (times > t0, times < t0):
         if not np.any(mask):
             continue
@@ -162,6 +163,8 @@ def _flow_end(
     method: str,
 ) -> np.ndarray:
     """State at ``t1`` of ``y' = rhs(t, y)``, ``y(t0) = y0`` (raises ``RuntimeError`` on failure)."""
+    from scipy.integrate import solve_ivp  # on first use: not loaded by every command
+
     sol = solve_ivp(rhs, (t0, t1), y0, method=method, rtol=rtol, atol=atol)
     if not sol.success:
         raise RuntimeError(f"integration from t={t0:g} to t={t1:g} failed: {sol.message}")

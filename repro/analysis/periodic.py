@@ -23,7 +23,6 @@ from typing import Callable
 
 import numpy as np
 from numpy.typing import ArrayLike
-from scipy.integrate import solve_ivp
 
 from repro.analysis.floquet import (
     _check_period,
@@ -457,6 +456,8 @@ def _period_map(
     """``(F, M)``: residual ``x(t0+T) - x0`` and monodromy at ``x0``; ``None`` on failure."""
     n = x0.size
     y0 = np.concatenate((x0, np.eye(n).reshape(-1)))
+    from scipy.integrate import solve_ivp  # on first use: not loaded by every command
+
     sol = solve_ivp(rhs, (t0, t0 + T), y0, method=method, rtol=rtol, atol=atol)
     if not sol.success or not np.all(np.isfinite(sol.y[:, -1])):
         return None

@@ -56,7 +56,6 @@ from typing import Any
 
 import numpy as np
 from numpy.typing import ArrayLike
-from scipy.optimize import minimize, nnls
 
 __all__ = [
     "Polynomial",
@@ -377,6 +376,8 @@ def simplex_minimize(
     theta : ndarray, shape (n,)
         Point of the simplex where it is attained.
     """
+    from scipy.optimize import minimize  # on first use: scipy.optimize is ~0.2 s of every command
+
     E, c = _as_arrays(poly)
     n = E.shape[1]
     rng = np.random.default_rng(seed)
@@ -591,6 +592,8 @@ def implied_rows(W: ArrayLike, rtol: float = 1e-10) -> list[int]:
     list of int
         Indices of the implied rows, ascending.
     """
+    from scipy.optimize import nnls  # on first use (as simplex_minimize)
+
     W = np.atleast_2d(np.asarray(W, dtype=float))
     kept = list(range(W.shape[0]))
     dropped = []

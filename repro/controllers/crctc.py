@@ -23,17 +23,18 @@ from __future__ import annotations
 
 from dataclasses import dataclass, field
 from functools import lru_cache
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
-from scipy.interpolate import CubicSpline
-
 
 from repro.analysis.periodic import periodic_linear, periodic_shooting
 from repro.analysis.reference_equation import PerfectTrackingReference
 from repro.controllers.base import ContinuousLaw, ControlOutput
 from repro.models.last_call import last_call
 from repro.table_store import stored
+
+if TYPE_CHECKING:
+    from scipy.interpolate import CubicSpline
 
 _REFERENCES = ("online", "periodic")
 
@@ -72,6 +73,8 @@ def periodic_reference_table(model: Any, trajectory: Any, solver: str = "nonline
 
     rows = stored("periodic_reference_table", repr((model, trajectory, solver, samples)), solve)
     t, table = rows[:, 0], rows[:, 1:]
+    from scipy.interpolate import CubicSpline  # on first use: it loads scipy.optimize (~0.2 s)
+
     return CubicSpline(t, table, bc_type="periodic")
 
 

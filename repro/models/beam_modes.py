@@ -35,7 +35,6 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 import numpy as np
-from scipy.optimize import brentq
 
 from repro.models.base import require_positive
 
@@ -65,6 +64,8 @@ def frequency_determinant(lam: float, mu: float, iota: float) -> float:
 
 def frequency_roots(mu: float, iota: float, n_roots: int = 1, lam_max: float = 60.0) -> np.ndarray:
     """The first ``n_roots`` roots lambda = b L of the frequency equation (bracketing + brentq)."""
+    from scipy.optimize import brentq  # here, not at import: scipy.optimize is ~0.2 s of every command
+
     grid = np.linspace(1e-6, lam_max, 6001)
     # scale by the growth e^lambda so the scan does not lose sign information for large lambda
     f = _basis(grid, 1.0)

@@ -24,7 +24,6 @@ from functools import lru_cache
 from typing import Any
 
 import numpy as np
-from scipy.interpolate import CubicSpline
 
 
 def inverse_kinematics(p: np.ndarray, L1: float, L2: float, elbow: int = 1) -> np.ndarray:
@@ -174,6 +173,8 @@ class QuasiStaticReference:
         q_f[-1] = q_f[0]
         object.__setattr__(self, "t_grid", t)
         object.__setattr__(self, "q_f_grid", q_f)
+        from scipy.interpolate import CubicSpline  # on first use: it loads scipy.optimize (~0.2 s)
+
         object.__setattr__(self, "_spline", CubicSpline(t, q_f, bc_type="periodic"))
 
     @property

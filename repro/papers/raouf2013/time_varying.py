@@ -22,14 +22,17 @@ All desired rates are those of the quasi-static reference (spline derivatives of
 from __future__ import annotations
 
 from dataclasses import dataclass, field
+from typing import TYPE_CHECKING
 
 import numpy as np
-from scipy.interpolate import CubicSpline
 
 from repro.analysis.floquet import floquet
 from repro.analysis.magnus import magnus_monodromy
 from repro.models.two_flexible_link import TwoFlexibleLink
 from repro.trajectories.virtual_space import QuasiStaticReference
+
+if TYPE_CHECKING:
+    from scipy.interpolate import CubicSpline
 
 #: (flexible, rigid) coordinate of each link in q = [q_r1, q_r2, q_f1, q_f2] (0-based)
 _ROWS = {1: (2, 0), 2: (3, 1)}
@@ -117,6 +120,8 @@ class PeriodicInternalDynamics:
     _spline: CubicSpline = field(init=False, repr=False, compare=False)
 
     def __post_init__(self) -> None:
+        from scipy.interpolate import CubicSpline  # on first use: it loads scipy.optimize (~0.2 s)
+
         object.__setattr__(self, "_spline", CubicSpline(self.t, self.A, axis=0, bc_type="periodic"))
 
     def __call__(self, t: float) -> np.ndarray:
