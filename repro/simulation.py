@@ -89,11 +89,16 @@ class ClosedLoop:
             return np.array(qd_f + model.accelerations_floats(q_f, qd_f, np.asarray(u, dtype=float).tolist())
                             + z_dot_f)
         q, qd, z = self.split(x)
+        qdd = self._accelerations(q, qd, u)
+        z_dot = self._control(t, x).z_dot if self.n_z else np.zeros(0)
+        return np.concatenate([qd, qdd, z_dot])
+
+    def _accelerations(self, q: np.ndarray, qd: np.ndarray, u: np.ndarray) -> np.ndarray:
+        """q'' of the model driven by u, less the plant's Coulomb friction if it has any."""
         qdd = self.model.accelerations(q, qd, u)
         if self.plant is not None and self.plant.has_friction:
             qdd = qdd - np.linalg.solve(self.model.mass_matrix(q), self.plant.friction(qd))
-        z_dot = self._control(t, x).z_dot if self.n_z else np.zeros(0)
-        return np.concatenate([qd, qdd, z_dot])
+        return qdd
 
     def loop_dynamics(self, t: float, x: np.ndarray) -> np.ndarray:
         """``dynamics(t, x, control(t, x))`` in one pass, for a continuous controller (the input recomputed
@@ -114,10 +119,7 @@ class ClosedLoop:
         out = self._control(t, x, seen)
         u = out.u if self.plant is None else self.plant.applied(out.u)
         q, qd = x[:n], x[n:2 * n]
-        qdd = self.model.accelerations(q, qd, u)
-        if self.plant is not None and self.plant.has_friction:
-            qdd = qdd - np.linalg.solve(self.model.mass_matrix(q), self.plant.friction(qd))
-        return np.concatenate([qd, qdd, out.z_dot if self.n_z else np.zeros(0)])
+        return np.concatenate([qd, self._accelerations(q, qd, u), out.z_dot if self.n_z else np.zeros(0)])
 
     def initial_state(self, t0: float, q0: np.ndarray, qd0: np.ndarray) -> np.ndarray:
         """x(t0) with the controller's own initial state."""
