@@ -49,20 +49,19 @@ KEEP_FIGURES: ContextVar[dict[str, Any] | None] = ContextVar("KEEP_FIGURES", def
 def write_png(fig: Any, path: Path, dpi: int = 110) -> None:
     """Write ``fig`` as a PNG of at most 256 colours (line plots lose nothing visible; the committed
     figures are a third of the size of matplotlib's true-colour PNGs). Deterministic: the same drawing
-    gives the same bytes. Pillow is matplotlib's own dependency."""
-    buffer = io.BytesIO()
-    fig.savefig(buffer, format="png", dpi=dpi)
-    buffer.seek(0)
-    quantize_png(buffer, path)
+    gives the same bytes. Pillow is matplotlib's own dependency.
 
-
-def quantize_png(source: Any, path: Path) -> None:
-    """The PNG read from ``source`` (a path or a file object) with its colours reduced to a 256-colour
-    palette, written to ``path``."""
+    The drawing reaches Pillow as raw RGBA pixels (no true-colour PNG encoded and decoded on the way:
+    ~0.1 s a figure); the pixels, and so the bytes written, are those of matplotlib's PNG."""
     from PIL import Image  # matplotlib's own dependency, loaded with it
 
-    with Image.open(source) as image:
-        image.convert("RGB").quantize(256).save(path, format="PNG", optimize=True)
+    buffer = io.BytesIO()
+    fig.savefig(buffer, format="rgba", dpi=dpi)
+    height, width = fig.canvas.buffer_rgba().shape[:2]  # the canvas savefig drew on, (rows, columns, 4)
+    if len(buffer.getbuffer()) != 4 * width * height:
+        raise RuntimeError(f"{path.name}: {len(buffer.getbuffer())} bytes of RGBA for a {width} x {height} canvas")
+    image = Image.frombuffer("RGBA", (width, height), buffer.getbuffer(), "raw", "RGBA", 0, 1)
+    image.convert("RGB").quantize(256).save(path, format="PNG", optimize=True)
 
 
 def save_figure(fig: Any, spec: Mapping[str, Any], path: Path) -> None:

@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import matplotlib.pyplot as plt
 import numpy as np
+import pytest
 from numpy.testing import assert_allclose
 
 from repro.plotting import FILL, MARGIN, _apply_limits
@@ -43,22 +44,25 @@ def test_flat_data_get_their_own_scale_and_a_note() -> None:
     assert len(notes) == 1 and "[-40, 40]" in notes[0]
 
 
-def test_png_is_a_deterministic_palette_image_of_the_drawing(tmp_path) -> None:  # noqa: ANN001
-    """write_png gives the same bytes for the same drawing, at most 256 colours, and what quantize_png
-    makes of matplotlib's own PNG of it (so committed figures can be reduced without a rerun)."""
+@pytest.mark.parametrize("size, dpi", [((6.4, 4.8), 110), ((7.3, 5.15), 110), ((15.98, 9.21), 100), ((8.33, 6.1), 100)])
+def test_png_is_a_deterministic_palette_image_of_the_drawing(tmp_path, size, dpi) -> None:  # noqa: ANN001
+    """write_png gives the same bytes for the same drawing, at most 256 colours, and the bytes of
+    matplotlib's own PNG of it reduced to a palette (the route write_png replaced: the raw pixels it hands
+    to Pillow are those of the PNG, also on a canvas whose size in pixels is truncated)."""
     import matplotlib.pyplot as plt
     from PIL import Image
 
-    from repro.plotting import quantize_png, write_png
+    from repro.plotting import write_png
 
-    fig, ax = plt.subplots()
+    fig, ax = plt.subplots(figsize=size)
     ax.plot([0.0, 1.0, 2.0], [0.0, 1.0, 0.0], label="a")
     ax.legend()
-    write_png(fig, tmp_path / "a.png")
-    write_png(fig, tmp_path / "b.png")
-    fig.savefig(tmp_path / "full.png", dpi=110)
+    write_png(fig, tmp_path / "a.png", dpi=dpi)
+    write_png(fig, tmp_path / "b.png", dpi=dpi)
+    fig.savefig(tmp_path / "full.png", dpi=dpi)
     plt.close(fig)
-    quantize_png(tmp_path / "full.png", tmp_path / "c.png")
+    with Image.open(tmp_path / "full.png") as full:
+        full.convert("RGB").quantize(256).save(tmp_path / "c.png", format="PNG", optimize=True)
     a = (tmp_path / "a.png").read_bytes()
     assert a == (tmp_path / "b.png").read_bytes() == (tmp_path / "c.png").read_bytes()
     with Image.open(tmp_path / "a.png") as image:
