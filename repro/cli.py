@@ -111,11 +111,12 @@ class _Stores:
 
 
 def _report(cfg: DictConfig, task: list[str], planned: Plan, ran: Mapping[str, Ran],
-            stores: _Stores) -> report.Outcome:
-    """Write one paper's results folder and say what it holds."""
+            stores: _Stores, jobs: int | None = None) -> report.Outcome:
+    """Write one paper's results folder and say what it holds; its figures are drawn in ``jobs``
+    processes (default ``cfg.jobs``)."""
     outcome = report.write(planned, {k: v.result for k, v in ran.items()},
                            {k: v.source for k, v in ran.items()}, Path(str(cfg.results_dir)), _command(task),
-                           stores.figures, int(cfg.jobs))
+                           stores.figures, int(cfg.jobs) if jobs is None else jobs)
     drawn = len(planned.figures) - len(outcome.figures_reused) - len(outcome.figures_failed)
     _log(f"figures: {drawn} drawn, {len(outcome.figures_reused)} unchanged (taken from the figure store)")
     _log(f"wrote {outcome.folder}/REPORT.md; claims: {report.summary_line(outcome.counts)}")
@@ -206,8 +207,9 @@ def _plan_all(cfg: DictConfig, keep: list[str], settings: list[str]) -> list[Pla
 
 def run_all(cfg: DictConfig, task: list[str]) -> int:
     """Every paper: all of them planned first (every check of every paper before any work), their runs
-    in one pool of workers, then each paper's report and results/README.md; the worst exit status.
-    Folders that are current are left as they are."""
+    in one pool of workers, each paper's report as soon as its runs are done (while the workers run the
+    other papers', its figures drawn in this process; after the last run, in ``jobs`` processes), then
+    results/README.md; the worst exit status. Folders that are current are left as they are."""
     if cfg.experiment is not None:
         raise UserError("experiment= names an experiment of one paper; use it with paper=<key>")
     keep = [o for o in task if not o.startswith("paper=")]
@@ -226,13 +228,25 @@ def run_all(cfg: DictConfig, task: list[str]) -> int:
             continue
         plans.append(planned)
         tasks.append(paper_task)
-    progress = Progress()
-    ran = execute_all(plans, stores.results, int(cfg.jobs), progress, _done(progress)) if plans else []
-    progress.clear()
-    for t, p, r in zip(tasks, plans, ran):
-        outcome = _report(cfg, t, p, r, stores)
-        _stamp(t, p, outcome, stores)
+    reported: set[int] = set()
+
+    def report_one(i: int, ran: Mapping[str, Ran], jobs: int | None = None) -> None:
+        outcome = _report(cfg, tasks[i], plans[i], ran, stores, jobs)
+        _stamp(tasks[i], plans[i], outcome, stores)
         codes.append(outcome.exit_code)
+        reported.add(i)
+
+    def while_running(i: int, ran: dict[str, Ran]) -> None:
+        progress.clear()
+        report_one(i, ran, jobs=1)  # the workers are busy with the other papers' runs
+
+    progress = Progress()
+    ran = execute_all(plans, stores.results, int(cfg.jobs), progress, _done(progress),
+                      while_running) if plans else []
+    progress.clear()
+    for i, r in enumerate(ran):
+        if i not in reported:
+            report_one(i, r)
     index = report.write_index(Path(str(cfg.results_dir)), papers())
     _log(f"wrote {index}")
     return max(codes, default=0)

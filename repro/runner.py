@@ -40,6 +40,10 @@ class Ran:
     source: str
 
 
+#: (index of a plan, its runs) when its last run has finished (:func:`execute_all`)
+PlanFinishedFn = Callable[[int, dict[str, Ran]], None]
+
+
 def run_one(run: Run, progress: ProgressFn | None = None) -> Result:
     """Run one experiment; an exception becomes a ``failed`` Result."""
     start = time.perf_counter()
@@ -78,10 +82,16 @@ def execute(plan: Plan, cache: ResultCache | None, jobs: int = 0, progress: Prog
 
 
 def execute_all(plans: Sequence[Plan], cache: ResultCache | None, jobs: int = 0,
-                progress: ProgressFn | None = None, done: DoneFn | None = None) -> list[dict[str, Ran]]:
+                progress: ProgressFn | None = None, done: DoneFn | None = None,
+                plan_finished: PlanFinishedFn | None = None) -> list[dict[str, Ran]]:
     """The runs of several plans (``paper=all``) in one pool of workers, so that no core waits for the
     slowest run of one paper while another paper's runs queue; per plan, what :func:`execute` returns.
-    With more than one plan, ``done`` and ``progress`` name a run ``<paper>/<run id>``."""
+    With more than one plan, ``done`` and ``progress`` name a run ``<paper>/<run id>``.
+
+    ``plan_finished(i, ran)`` is called, in this process, when the last run of plan ``i`` has finished
+    while the workers still compute other plans' runs (``ran``: what this function returns for it), so
+    that the plan's report is written while they run instead of after the last; it is not called for the
+    plans that finish with the last run, nor when everything runs in this process."""
     outs: list[dict[str, Ran]] = [{} for _ in plans]
     many = len(plans) > 1
 
@@ -99,10 +109,13 @@ def execute_all(plans: Sequence[Plan], cache: ResultCache | None, jobs: int = 0,
     reasons: dict[tuple[int, str], str] = {}
     todo: dict[str, list[tuple[int, Run]]] = {}  # content address -> the runs that share it
 
+    left = [len(plan.compute) for plan in plans]  # per plan, its runs not yet finished
+
     def finished(i: int, run: Run, ran: Ran) -> None:
         nonlocal count
         outs[i][run.id] = ran
         count += 1
+        left[i] -= 1
         if done is not None:
             done(label(i, run), ran.result, ran.source, count, total)
 
@@ -135,7 +148,12 @@ def execute_all(plans: Sequence[Plan], cache: ResultCache | None, jobs: int = 0,
         futures: dict[Future[Result], tuple[int, Run]] = {pool.submit(_child, run): (i, run)
                                                           for i, run in first}
         for future in as_completed(futures):
-            store(*futures[future], future.result())
+            i, run = futures[future]
+            store(i, run, future.result())
+            if plan_finished is not None and count < total:
+                for j in dict.fromkeys(j for j, _ in todo[run.cache_key().value]):
+                    if left[j] == 0:
+                        plan_finished(j, outs[j])
     return outs
 
 

@@ -52,6 +52,32 @@ def test_one_pool_for_several_papers_equals_each_alone(tmp_path: Path) -> None:
             pd.testing.assert_frame_equal(a[rid].result.data, b[rid].result.data, check_exact=True)
 
 
+def test_a_plan_done_while_others_run_is_handed_over_at_once() -> None:
+    """plan_finished: called in the pool for every plan but the one that finishes with the last run, with
+    that plan's complete runs (what execute_all returns for it), after its last run's done line; never
+    called when everything runs in this process."""
+    plans = [_plan(key) for key in _SHORT]
+    events: list[tuple[str, str]] = []
+    handed: dict[int, dict] = {}
+
+    def finished(i: int, ran: dict) -> None:
+        events.append(("plan", plans[i].key))
+        handed[i] = dict(ran)
+
+    out = execute_all(plans, None, jobs=2, done=lambda rid, *_: events.append(("run", rid.split("/")[0])),
+                      plan_finished=finished)
+    assert len(handed) == len(plans) - 1
+    last = events[-1][1]
+    assert all(plans[i].key != last for i in handed)
+    for i, ran in handed.items():
+        assert ran.keys() == out[i].keys() == {r.id for r in plans[i].compute}
+        position = events.index(("plan", plans[i].key))
+        assert all(e != ("run", plans[i].key) for e in events[position:])  # after its last run
+    serial: list[int] = []
+    execute_all(plans, None, jobs=1, plan_finished=lambda i, ran: serial.append(i))
+    assert serial == []
+
+
 def test_a_shared_content_address_is_computed_once() -> None:
     plan = _plan("veldpaus1996")
     twice = [plan, plan]  # the same runs twice: every content address is shared by two runs
