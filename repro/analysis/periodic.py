@@ -46,6 +46,7 @@ MatrixFunction = Callable[[float], np.ndarray]
 VectorFunction = Callable[[float], np.ndarray]
 VectorField = Callable[[float, np.ndarray], np.ndarray]
 JacobianFunction = Callable[[float, np.ndarray], np.ndarray]
+StackedField = Callable[[float, np.ndarray], np.ndarray]  # (t, X (m, n)) -> f(t, X[i]) row by row, (m, n)
 PeriodMap = Callable[[np.ndarray], tuple[np.ndarray, np.ndarray] | None]
 
 #: Largest accepted condition number of ``I - Phi(t0 + T)`` (see :func:`periodic_linear`).
@@ -127,22 +128,32 @@ def _augmented_linear_rhs(R: MatrixFunction, s: VectorFunction, n: int) -> Vecto
     return rhs
 
 
-def _fd_jacobian(f: VectorField, t: float, x: np.ndarray, rel_step: float) -> np.ndarray:
-    """Central finite-difference Jacobian ``df/dx`` at ``(t, x)``.
-
-    The step for component ``j`` is ``rel_step * max(1, |x_j|)``; the actual
-    (floating-point) difference of the two abscissae is used as denominator.
-    """
+def _fd_abscissae(x: np.ndarray, rel_step: float) -> np.ndarray:
+    """The ``2n`` abscissae of the central differences at ``x``: rows ``x + h_j e_j``, ``x - h_j e_j``
+    for ``j = 0, ..., n-1`` in turn, with the step ``h_j = rel_step * max(1, |x_j|)``."""
     n = x.size
-    J = np.empty((n, n))
+    X = np.tile(x, (2 * n, 1))
     for j in range(n):
         h = rel_step * max(1.0, abs(float(x[j])))
-        xp = x.copy()
-        xm = x.copy()
-        xp[j] += h
-        xm[j] -= h
-        J[:, j] = (np.asarray(f(t, xp)) - np.asarray(f(t, xm))) / (xp[j] - xm[j])
-    return J
+        X[2 * j, j] += h
+        X[2 * j + 1, j] -= h
+    return X
+
+
+def _fd_columns(F: np.ndarray, X: np.ndarray) -> np.ndarray:
+    """The central-difference Jacobian from ``F[i] = f(t, X[i])`` at the abscissae of
+    :func:`_fd_abscissae`: column ``j`` is ``(F[2j] - F[2j+1]) / (X[2j, j] - X[2j+1, j])``, the actual
+    (floating-point) difference of the two abscissae as denominator."""
+    n = X.shape[1]
+    steps = X[0::2][np.arange(n), np.arange(n)] - X[1::2][np.arange(n), np.arange(n)]
+    return (F[0::2] - F[1::2]).T / steps
+
+
+def _fd_jacobian(f: VectorField, t: float, x: np.ndarray, rel_step: float) -> np.ndarray:
+    """Central finite-difference Jacobian ``df/dx`` at ``(t, x)`` (:func:`_fd_abscissae`,
+    :func:`_fd_columns`), ``f`` called at each abscissa."""
+    X = _fd_abscissae(x, rel_step)
+    return _fd_columns(np.array([np.asarray(f(t, xi)) for xi in X]), X)
 
 
 def _variational_rhs(f: VectorField, jac: JacobianFunction, n: int) -> VectorField:
@@ -152,6 +163,20 @@ def _variational_rhs(f: VectorField, jac: JacobianFunction, n: int) -> VectorFie
         x = y[:n]
         dPhi = np.asarray(jac(t, x)) @ y[n:].reshape(n, n)
         return np.concatenate((np.asarray(f(t, x)), dPhi.reshape(-1)))
+
+    return rhs
+
+
+def _stacked_variational_rhs(f_stacked: StackedField, n: int, rel_step: float) -> VectorField:
+    """:func:`_variational_rhs` with the finite-difference Jacobian of :func:`_fd_jacobian`, the state
+    and the ``2n`` abscissae given to ``f_stacked`` in one call."""
+
+    def rhs(t: float, y: np.ndarray) -> np.ndarray:
+        x = y[:n]
+        X = _fd_abscissae(x, rel_step)
+        F = np.asarray(f_stacked(t, np.vstack((x, X))))
+        dPhi = _fd_columns(F[1:], X) @ y[n:].reshape(n, n)
+        return np.concatenate((F[0], dPhi.reshape(-1)))
 
     return rhs
 
@@ -549,6 +574,7 @@ def periodic_shooting(
     jac: JacobianFunction | None = None,
     fd_step: float = DEFAULT_FD_STEP,
     max_halvings: int = 10,
+    f_stacked: StackedField | None = None,
 ) -> ShootingSolution:
     """``T``-periodic orbit of ``x' = f(t, x)`` by Newton shooting.
 
@@ -586,6 +612,10 @@ def periodic_shooting(
         change the converged orbit.
     max_halvings : int, optional
         Largest number of step halvings in the backtracking line search.
+    f_stacked : callable, optional
+        ``f_stacked(t, X)``: ``f`` at the states ``X`` (m, n) at one time, row by row the values of
+        ``f``. Without ``jac``, the variational equation then takes the state and the ``2n`` abscissae
+        of the finite differences in one call (the same differences, fewer calls).
 
     Returns
     -------
@@ -605,7 +635,10 @@ def periodic_shooting(
     def jacobian(t: float, x: np.ndarray) -> np.ndarray:
         return _fd_jacobian(f, t, x, fd_step)
 
-    rhs = _variational_rhs(f, jac if jac is not None else jacobian, n)
+    if jac is None and f_stacked is not None:
+        rhs = _stacked_variational_rhs(f_stacked, n, fd_step)
+    else:
+        rhs = _variational_rhs(f, jac if jac is not None else jacobian, n)
 
     def period_map(x: np.ndarray) -> tuple[np.ndarray, np.ndarray] | None:
         return _period_map(rhs, t0, T, x, rtol=rtol, atol=atol, method=method)

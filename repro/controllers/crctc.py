@@ -62,7 +62,7 @@ def periodic_reference_table(model: Any, trajectory: Any, solver: str = "nonline
             orbit: Any = linear
         else:
             orbit = periodic_shooting(ref.rhs, period, linear.initial_state, rtol=1e-7, atol=1e-9,
-                                      tol=1e-6, method="RK45")
+                                      tol=1e-6, method="RK45", f_stacked=ref.rhs_stacked)
             if not orbit.converged:
                 raise RuntimeError(f"no periodic solution of the reference equation (21): {orbit.message}")
         times = np.linspace(0.0, period, samples)

@@ -26,7 +26,9 @@ coordinates        circle, the middle of the transverse at rest) and rho = r (ph
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass, field
+from typing import Sequence
 
 import numpy as np
 
@@ -248,6 +250,65 @@ class XYTable(MechanicalModel):
             S = np.sqrt(1.0 + rho**2)
             row[1:] = [rho * rhod / S, yd * rho / S + (y + 0.5 * self.d) * rhod / S**3]
         return np.array([[0.0, -rhod, -yd], row, [0.0, -rhod, -yd]]) / self.r
+
+    def unactuated_row(self, p: Sequence[float], pd: Sequence[float]) -> tuple[list[float], float]:
+        """The phi3 row of M q'' + C q' + K q + w(q') at q = psi(p), q' = Psi p' as a . p'' + b (eq. 7's
+        unactuated row of A p'' + G p' + K q + w), in closed form on floats.
+
+        phi3 moves the left slide, x_L = x - rho (y + d/2), by r (and, for the rigid transverse, turns
+        it by -r cos^2(theta)/d), so the row is d/dt dT/dphi3' - dT/dphi3 + K q + w with
+        T = 1/2 q'^T D q' + 1/2 v^T N v, v = [x_L', s', theta'] (``_rigid_parts``):
+
+            r m_s x_L'' + r (N v' + N' v)_0 - b [(N v' + N' v)_2 - 1/2 v^T dN/dtheta v],   b = r cos^2(theta)/d
+
+        (the terms in b' and dv/dphi3 cancel). For the sheared transverse, with the end-effector's
+        x_e' = J_e q' = x', the row is (M_0 q'')_3 + m_e r (1 - sigma) x'' (M_0 = M - m_e J_e^T J_e).
+        Spring and friction: k r^2 (phi3 - phi1) = -k r d rho, r w3 sign(x_L') (tanh-smoothed).
+        """
+        _, y, rho = p
+        xd, yd, rhod = pd
+        r, d = self.r, self.d
+        yl = y + 0.5 * d  # the end-effector's y from the left slideway
+        xl_d = xd - rho * yd - yl * rhod  # x_L'
+        if self.is_rigid:
+            mt, me = self.m_t, self.m_e
+            S2 = 1.0 + rho * rho
+            S = math.sqrt(S2)
+            c, sn = 1.0 / S, rho / S  # cos, sin of theta = atan(rho)
+            s = yl * S  # the end-effector's distance from the left pivot
+            b = r / (d * S2)
+            a_c = 0.5 * d * self.com_ratio
+            s_d = yd * S + yl * rho * rhod / S
+            th_d = rhod / S2
+            # v' = J p'' + v0': J = [[1, -rho, -yl], [0, S, yl rho/S], [0, 0, 1/S^2]]
+            xl_dd0 = -2.0 * rhod * yd
+            s_dd0 = 2.0 * yd * rho * rhod / S + yl * rhod * rhod / (S * S2)
+            th_dd0 = -2.0 * rho * rhod * rhod / (S2 * S2)
+            n02 = (mt * a_c + me * s) * c
+            n22 = mt * (a_c * a_c + self.l**2 / 12.0) + me * s * s
+            t02 = -(mt * a_c + me * s) * sn  # dN/dtheta [0, 2]
+            col0 = r * self.m_s + r * (mt + me) - b * n02  # the row's weights on x_L'', s'', theta''
+            col1 = r * me * sn
+            col2 = r * n02 - b * n22
+            mec = me * c
+            ndv0 = th_d * (mec * s_d + t02 * th_d) + s_d * mec * th_d  # (N' v)_0
+            ndv2 = th_d * t02 * xl_d + s_d * (mec * xl_d + 2.0 * me * s * th_d)  # (N' v)_2
+            vdv = 2.0 * mec * xl_d * s_d + 2.0 * t02 * xl_d * th_d  # v^T dN/dtheta v
+            a = [col0, -col0 * rho + col1 * S, -col0 * yl + col1 * yl * rho / S + col2 / S2]
+            bias = (col0 * xl_dd0 + col1 * s_dd0 + col2 * th_dd0 + r * ndv0 - b * ndv2 + 0.5 * b * vdv)
+        else:
+            beta = self.l**2 / (12.0 * d * d)
+            right = 0.5 * self.com_ratio
+            left = 1.0 - right
+            c_r = self.m_t * r * (right * left - beta)  # M_0[2, 0] / r, on x_R''
+            c_l = r * self.m_s + self.m_t * r * (left * left + beta)  # M_0[2, 2] / r, on x_L''
+            c_e = self.m_e * r * (0.5 - y / d)  # m_e r (1 - sigma), on x''
+            c_rl = c_r + c_l
+            a = [c_rl + c_e, -c_rl * rho, c_r * (0.5 * d - y) - c_l * yl]
+            bias = -2.0 * c_rl * rhod * yd
+        v_s = self.friction_smoothing
+        slide = math.tanh(xl_d / v_s) if v_s > 0 else float((xl_d > 0) - (xl_d < 0))
+        return a, bias - self.k * r * d * rho + r * self.w[2] * slide
 
     def end_effector_velocity(self, q: np.ndarray, qd: np.ndarray) -> np.ndarray:
         """p' = Psi^-1 q' in closed form: rho' = r (phi1' - phi3')/d, y' = (r phi2' - g_rho rho')/g_y,
