@@ -112,7 +112,7 @@ class PerfectTrackingReference:
     fd_step: float = 1e-7
     friction: bool = False
     _row: RowFunction = field(init=False, repr=False, compare=False)  # the model's unactuated row
-    _linearised_row: RowFunction = field(init=False, repr=False, compare=False)  # that of the model R(t) is taken on
+    _linearised_row: RowFunction = field(init=False, repr=False, compare=False)  # of the model of R(t)
 
     def __post_init__(self) -> None:
         if self.friction and not float(self.model.friction_smoothing) > 0.0:

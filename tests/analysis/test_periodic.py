@@ -6,12 +6,13 @@ from typing import Callable
 
 import numpy as np
 import pytest
-from numpy.testing import assert_allclose
+from numpy.testing import assert_allclose, assert_array_equal
 from scipy.integrate import solve_ivp
 
 from repro.analysis.periodic import (
     PeriodicSolution,
     ShootingSolution,
+    _fd_jacobian,
     periodic_linear,
     periodic_shooting,
 )
@@ -171,6 +172,50 @@ def test_shooting_with_analytic_jacobian_agrees() -> None:
     exact = periodic_shooting(duffing, TWO_PI, guess, jac=jac)
     assert exact.converged
     assert_allclose(exact.initial_state, fd.initial_state, rtol=0.0, atol=1e-9)
+
+
+def test_fd_jacobian_is_the_central_difference() -> None:
+    """Column j is (f(x + h_j e_j) - f(x - h_j e_j)) / ((x_j + h_j) - (x_j - h_j)) with
+    h_j = rel_step max(1, |x_j|), to the bit (the loop it replaced, written out)."""
+
+    def f(t: float, x: np.ndarray) -> np.ndarray:
+        return np.array([np.sin(x[0] * x[1]) + t, x[2] ** 3 - x[0], np.exp(0.1 * x[1]) * x[2]])
+
+    rel_step = 6e-6
+    for x in (np.array([0.3, -2.5, 1e-3]), np.array([40.0, 0.0, -7.0])):
+        expected = np.empty((3, 3))
+        for j in range(3):
+            h = rel_step * max(1.0, abs(x[j]))
+            xp, xm = x.copy(), x.copy()
+            xp[j] += h
+            xm[j] -= h
+            expected[:, j] = (f(0.7, xp) - f(0.7, xm)) / (xp[j] - xm[j])
+        assert_array_equal(_fd_jacobian(f, 0.7, x, rel_step), expected)
+
+
+def test_shooting_with_stacked_field_is_the_same() -> None:
+    """With ``f_stacked`` the variational equation takes the state and its 2n abscissae in one call:
+    the same orbit, monodromy and iterations to the bit, in fewer calls."""
+    calls = {"f": 0, "stacked": 0}
+
+    def counted(t: float, x: np.ndarray) -> np.ndarray:
+        calls["f"] += 1
+        return duffing(t, x)
+
+    def stacked(t: float, X: np.ndarray) -> np.ndarray:
+        calls["stacked"] += 1
+        return np.array([duffing(t, x) for x in X])
+
+    guess = linear_duffing_solution().initial_state
+    plain = periodic_shooting(counted, TWO_PI, guess)
+    plain_calls = calls["f"]
+    calls["f"] = 0
+    fused = periodic_shooting(counted, TWO_PI, guess, f_stacked=stacked)
+    assert fused.converged and fused.iterations == plain.iterations
+    assert_array_equal(fused.initial_state, plain.initial_state)
+    assert_array_equal(fused.monodromy, plain.monodromy)
+    assert fused.periodicity_residual == plain.periodicity_residual
+    assert calls["f"] + calls["stacked"] < plain_calls / 3  # 5 evaluations of f in one call
 
 
 def test_shooting_linear_case_matches_periodic_linear() -> None:

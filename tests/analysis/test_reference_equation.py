@@ -2,12 +2,17 @@
 
 from __future__ import annotations
 
+import dataclasses
+from dataclasses import dataclass, field
+from typing import Any
+
 import numpy as np
 import pytest
-from numpy.testing import assert_allclose
+from numpy.testing import assert_allclose, assert_array_equal
 
 from repro.analysis.floquet import floquet
-from repro.analysis.reference_equation import PerfectTrackingReference
+from repro.analysis.reference_equation import (PerfectTrackingReference, UnactuatedRowFloats,
+                                               unactuated_row)
 from repro.models.xy_table import XYTable
 from repro.trajectories.circle import Circle
 
@@ -146,3 +151,131 @@ def test_rhs_solves_unactuated_row(reference: PerfectTrackingReference) -> None:
         assert_allclose(sum(terms)[mdl.unactuated[0]], 0.0, rtol=0, atol=1e-12 * scale)
         # the rigid coordinates are on the circle: perfect tracking
         assert_allclose(mdl.output(q), pos, rtol=0, atol=1e-14)
+
+
+# --- the row of eq. (21) against the former route, from the full matrices --------------------------
+
+
+def matrix_rhs(model: XYTable, trajectory: Circle, t: float, g: np.ndarray) -> np.ndarray:
+    """g' of eq. (21) as it was computed before the closed-form row: A = M Psi and
+    G = M Psi' + C Psi in full, C the Christoffel matrix of ``coriolis_matrix``."""
+    pos, vel, acc = trajectory(t)
+    p = np.array([pos[0], pos[1], g[0]])
+    pd = np.array([vel[0], vel[1], g[1]])
+    q = model.from_end_effector(p)
+    Psi = model.psi_jacobian(p)
+    qd = Psi @ pd
+    M = model.mass_matrix(q)
+    A = M @ Psi
+    G = M @ model.psi_jacobian_rate(p, pd) + model.coriolis_matrix(q, qd) @ Psi
+    row, fl, rig = model.unactuated[0], model.flexible[0], list(model.rigid)
+    num = A[row, rig] @ acc + G[row] @ pd + model.forces(q, qd)[row]
+    return np.array([g[1], -num / A[row, fl]])
+
+
+@dataclass(frozen=True)
+class ThroughMatrices:
+    """An XYTable seen only through the matrices of the model contract (no ``unactuated_row``), so that
+    the reference takes the generic route of ``unactuated_row(model, ...)``."""
+
+    kinematics: str = "rigid"
+    w: tuple[float, float, float] = (30.0, 9.0, 20.0)
+    k: float = 460.0
+    _table: XYTable = field(init=False, repr=False)
+
+    def __post_init__(self) -> None:
+        object.__setattr__(self, "_table", XYTable(kinematics=self.kinematics, w=self.w, k=self.k))
+
+    def __getattr__(self, name: str) -> Any:
+        if name == "unactuated_row" or name.startswith("__"):
+            raise AttributeError(name)
+        return getattr(self._table, name)
+
+
+MODELS = {f"{kin}-{fric}": (kin, w) for kin in ("rigid", "sheared")
+          for fric, w in (("friction", (30.0, 9.0, 20.0)), ("frictionless", (0.0, 0.0, 0.0)))}
+
+
+@pytest.mark.parametrize("case", list(MODELS))
+def test_rhs_matches_the_matrix_route(case: str) -> None:
+    """rhs by the model's closed-form row (XYTable) and by the generic row from M and dM/dq
+    (C q' = sum_jk (dM_k[i, j] - 1/2 dM_i[j, k]) q'_j q'_k) equal the former full-matrix expression at
+    random times and states, for both kinematics, with and without friction; rhs_stacked gives rhs's
+    floats row by row, and R(t) agrees with the central differences of the former route."""
+    kinematics, w = MODELS[case]
+    traj = Circle()
+    table = XYTable(kinematics=kinematics, w=w, k=460.0)
+    generic = ThroughMatrices(kinematics=kinematics, w=w)
+    assert isinstance(table, UnactuatedRowFloats) and not isinstance(generic, UnactuatedRowFloats)
+    closed, through = PerfectTrackingReference(table, traj), PerfectTrackingReference(generic, traj)
+    rng = np.random.default_rng(33)
+    times = rng.uniform(0.0, 4.0, 30)
+    states = np.column_stack([rng.uniform(-0.05, 0.05, 30), rng.uniform(-0.5, 0.5, 30)])
+    for t, g in zip(times, states):
+        old = matrix_rhs(table, traj, t, g)
+        assert_allclose(closed.rhs(t, g), old, rtol=1e-12, atol=0.0)
+        assert_allclose(through.rhs(t, g), old, rtol=1e-12, atol=0.0)
+        stacked = closed.rhs_stacked(t, np.array([g, -g, 2.0 * g]))
+        for row, gi in zip(stacked, (g, -g, 2.0 * g)):
+            assert_array_equal(row, closed.rhs(t, gi))
+    free = dataclasses.replace(table, w=(0.0, 0.0, 0.0))  # R(t) of eq. (12): the friction-free model
+    h = closed.fd_step
+    for t in times[:8]:
+        R_old = np.column_stack([(matrix_rhs(free, traj, t, e) - matrix_rhs(free, traj, t, -e)) / (2.0 * h)
+                                 for e in (np.array([h, 0.0]), np.array([0.0, h]))])
+        assert_allclose(closed.jacobian(t), R_old, rtol=1e-6, atol=1e-6 * np.abs(R_old).max())
+        assert_allclose(through.jacobian(t), R_old, rtol=1e-6, atol=1e-6 * np.abs(R_old).max())
+
+
+def test_generic_row_is_the_closed_form_one() -> None:
+    """unactuated_row(model, p, p') from the matrices and XYTable's closed form agree to rounding."""
+    rng = np.random.default_rng(34)
+    for kinematics in ("rigid", "sheared"):
+        table = XYTable(kinematics=kinematics, com_ratio=1.25, k=460.0)
+        for _ in range(20):
+            p = np.array([rng.uniform(-0.2, 0.2), rng.uniform(-0.2, 0.2), rng.uniform(-0.5, 0.5)])
+            pd = rng.uniform(-0.5, 0.5, 3)
+            a, b = unactuated_row(table, p, pd)
+            a_closed, b_closed = table.unactuated_row(p.tolist(), pd.tolist())
+            assert_allclose(a_closed, a, rtol=1e-13, atol=0.0)
+            assert_allclose(b_closed, b, rtol=1e-12, atol=0.0)
+
+
+class MatrixRouteReference(PerfectTrackingReference):
+    """The reference as it was: rhs from the full matrices (``matrix_rhs``), one call per state, and
+    R(t) by central differences of that rhs on the friction-free model."""
+
+    def rhs(self, t: float, g: np.ndarray) -> np.ndarray:
+        return matrix_rhs(self.model, self.trajectory, t, np.asarray(g, dtype=float))
+
+    def rhs_stacked(self, t: float, G: np.ndarray) -> np.ndarray:
+        return np.array([self.rhs(t, g) for g in G])
+
+    def jacobian(self, t: float) -> np.ndarray:
+        free = dataclasses.replace(self.model, w=(0.0, 0.0, 0.0))
+        h = self.fd_step
+        return np.column_stack([(matrix_rhs(free, self.trajectory, t, e)
+                                 - matrix_rhs(free, self.trajectory, t, -e)) / (2.0 * h)
+                                for e in (np.array([h, 0.0]), np.array([0.0, h]))])
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize(("kinematics", "w", "solver"), [
+    ("rigid", (30.0, 9.0, 20.0), "nonlinear"), ("rigid", (0.0, 0.0, 0.0), "nonlinear"),
+    ("sheared", (30.0, 9.0, 20.0), "linear")], ids=["rigid-friction", "rigid-frictionless", "sheared-linear"])
+def test_periodic_table_matches_the_matrix_route(monkeypatch: pytest.MonkeyPatch, kinematics: str,
+                                                 w: tuple[float, float, float], solver: str) -> None:
+    """The periodic reference tables (rho, rho', rho'' on 801 points: sec. 8.2's BVP, Newton shooting
+    on eq. (21)) of the closed-form row and stacked evaluations equal those of the former route to
+    1e-9 of each column's size (they differ by the rounding of the row, amplified by R(t)'s differences
+    and the shooting's tolerances)."""
+    import repro.controllers.crctc as crctc
+
+    model, traj = XYTable(kinematics=kinematics, w=w, k=460.0), Circle()
+    new = crctc.periodic_reference_table.__wrapped__(model, traj, solver)
+    monkeypatch.setattr(crctc, "PerfectTrackingReference", MatrixRouteReference)
+    old = crctc.periodic_reference_table.__wrapped__(model, traj, solver)
+    assert_array_equal(new.x, old.x)
+    for column in range(3):
+        ref = old(old.x)[:, column]
+        assert_allclose(new(new.x)[:, column], ref, rtol=1e-9, atol=1e-9 * np.abs(ref).max())

@@ -398,6 +398,38 @@ def test_static_rotation_vanishes_like_one_over_k() -> None:
     assert_allclose(thetas[2] / thetas[1], 0.01, rtol=1e-4)
 
 
+def matrix_row(model: XYTable, p: np.ndarray, pd: np.ndarray) -> tuple[np.ndarray, float]:
+    """The unactuated row of A p'' + G p' + K q + w (eq. 7) from the full matrices: A = M Psi,
+    G = M Psi' + C Psi with the Christoffel C of ``coriolis_matrix``."""
+    q = model.from_end_effector(p)
+    Psi = model.psi_jacobian(p)
+    qd = Psi @ pd
+    M = model.mass_matrix(q)
+    G = M @ model.psi_jacobian_rate(p, pd) + model.coriolis_matrix(q, qd) @ Psi
+    row = model.unactuated[0]
+    return (M @ Psi)[row], float(G[row] @ pd + model.forces(q, qd)[row])
+
+
+@pytest.mark.parametrize("friction", ["smoothed", "exact", "none"])
+def test_unactuated_row_matches_the_matrices(model: XYTable, friction: str) -> None:
+    """XYTable.unactuated_row (closed form on floats, from the Lagrangian in v = [x_L', s', theta'])
+    equals the row of A and of G p' + K q + w taken from M, Psi, Psi' and the Christoffel C, for both
+    kinematics, both centres of mass, and smoothed, exact (sign) or no Coulomb friction; the spring
+    (k = 460 N/m, the paper's reading) included. The row is also the one of M q'' + C q' + K q + w
+    on the motion q = psi(p) (tested through the reference equation in tests/analysis)."""
+    mdl = {"smoothed": dataclasses.replace(model, k=460.0),
+           "exact": dataclasses.replace(model, k=460.0, friction_smoothing=0.0),
+           "none": dataclasses.replace(model, k=460.0, w=(0.0, 0.0, 0.0))}[friction]
+    rng = np.random.default_rng(41)
+    for _ in range(N_SAMPLES):
+        p = random_p(rng)
+        pd = rng.uniform(-0.5, 0.5, size=3)
+        a, b = mdl.unactuated_row(p.tolist(), pd.tolist())
+        a_ref, b_ref = matrix_row(mdl, p, pd)
+        assert_allclose(a, a_ref, rtol=1e-12, atol=0.0)
+        assert_allclose(b, b_ref, rtol=1e-12, atol=0.0)
+
+
 @pytest.mark.parametrize(("kwargs", "key"), [
     ({"k": -1.0}, r"model\.k"),
     ({"r": 0.0}, r"model\.r"),
