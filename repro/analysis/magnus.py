@@ -59,13 +59,15 @@ def expm_2x2(M: np.ndarray) -> np.ndarray:
         es = np.exp(s)
         ch_cplx = es * np.cos(r)
         sh_cplx = es * np.sinc(r / np.pi)
-    ch = np.where(real, ch_real, ch_cplx)
-    sh = np.where(real, sh_real, sh_cplx)
-    out = np.empty_like(M)
-    out[..., 0, 0] = ch + sh * (0.5 * (a - d))
-    out[..., 1, 1] = ch - sh * (0.5 * (a - d))
-    out[..., 0, 1] = sh * b
-    out[..., 1, 0] = sh * c
+        ch = np.where(real, ch_real, ch_cplx)
+        sh = np.where(real, sh_real, sh_cplx)
+        # a step that overflows (far above a singular weight) gives inf - inf = nan here, silently:
+        # scaled_product refuses a factor that is not finite, with its own error
+        out = np.empty_like(M)
+        out[..., 0, 0] = ch + sh * (0.5 * (a - d))
+        out[..., 1, 1] = ch - sh * (0.5 * (a - d))
+        out[..., 0, 1] = sh * b
+        out[..., 1, 0] = sh * c
     return out
 
 
