@@ -39,7 +39,7 @@ def _fmt(value: Any) -> str:
 def write_sensitivity(plan: Plan, claims: Mapping[str, Mapping[str, Any]], folder: Path,
                       figures: FigureStore | None = None) -> None:
     """Write SENSITIVITY.md and figures/sensitivity.png under ``folder`` (the figure copied from
-    ``figures`` when one was drawn before from the same matrix)."""
+    ``figures`` when one was drawn before from the same matrix; no figure when no cell was evaluated)."""
     cols = columns(plan)
     rows = [cid for cid in claims if cid in plan.judged and claims[cid].get("evaluated", True)]
     lines = [f"# Sensitivity: {plan.paper.title}", "",
@@ -54,6 +54,7 @@ def write_sensitivity(plan: Plan, claims: Mapping[str, Mapping[str, Any]], folde
     lines += ["| claim | used | " + " | ".join(f"`{c}`" for c in cols) + " |",
               "|---|---|" + "---|" * len(cols)]
     matrix = np.full((len(rows), len(cols)), 1.0)
+    evaluated = False  # any cell
     for i, cid in enumerate(rows):
         e = claims[cid]
         cells = []
@@ -62,18 +63,24 @@ def write_sensitivity(plan: Plan, claims: Mapping[str, Mapping[str, Any]], folde
             if alt is None:
                 cells.append("not evaluated")
                 continue
+            evaluated = True
             text = f"{alt['status']} ({_fmt(alt['value'])})"
             cells.append(f"**{text}**" if alt["status"] != e["status"] else text)
             matrix[i, j] = _CODE.get(alt["status"], 1)
         lines.append(f"| `{cid}` | {e['status']} ({_fmt(e.get('value'))}) | " + " | ".join(cells) + " |")
+    if not evaluated:
+        lines += ["", "No cell was evaluated, so `figures/sensitivity.png` is not drawn."]
     (folder / "SENSITIVITY.md").write_text("\n".join(lines) + "\n")
-    if not rows or not cols:
+    dest = folder / "figures" / "sensitivity.png"
+    if not evaluated:
+        # no cell evaluated (a run without sensitivity=true and no alternative run in the cache): an
+        # all-grey matrix would say nothing, and it cost ~0.3 s of every such run (every sweep job)
+        dest.unlink(missing_ok=True)
         return
     flips = [[(claims[cid].get("alternatives") or {}).get(col, {}).get("status") for col in cols] for cid in rows]
     key = hashlib.sha256(canonical({"rows": rows, "cols": cols, "matrix": matrix.tolist(), "flips": flips,
                                     "base": [claims[cid]["status"] for cid in rows],
                                     "code": code_digest()}).encode()).hexdigest()
-    dest = folder / "figures" / "sensitivity.png"
     dest.parent.mkdir(exist_ok=True)
     if figures is not None and figures.get(key, dest) is not None:
         return
