@@ -74,6 +74,7 @@ from repro.analysis.polya import implied_rows, multinomial, polya_cvxpy_constrai
 from repro.controllers.aux02 import (auxiliary_law, body_jacobian, check_gains, dls_inverse, inner_loop, pose,
                                      task_state)
 from repro.controllers.base import ContinuousLaw, ControlOutput
+from repro.table_store import stored
 
 Exponent = tuple[int, ...]
 
@@ -547,11 +548,18 @@ class LPVMPC(ContinuousLaw):
                              f"got {self.polytope!r}")
         if int(self.n_nodes) < 2:
             raise ValueError(f"controller.n_nodes must be >= 2, got {self.n_nodes!r}")
-        R_d = pose(self.model, np.asarray(self.q_start, float))[0]
+        q_start = np.asarray(self.q_start, float)
+        R_d = pose(self.model, q_start)[0]
         node_times = np.linspace(0.0, float(self.trajectory.duration), int(self.n_nodes))
-        nodes = [scheduled_terms(self.model, qn, self.damping)
-                 for qn in reference_configurations(self.model, self.trajectory, R_d,
-                                                    np.asarray(self.q_start, float), node_times, self.damping)]
+        # the same configurations for every controller of this model, motion and damping (the plan's and
+        # each run's): kept in the command's table store (repr of floats and frozen dataclasses is exact)
+        configurations = stored(
+            "lpv_mpc.reference_configurations",
+            repr((self.model, self.trajectory, R_d.tolist(), q_start.tolist(), node_times.tolist(),
+                  float(self.damping))),
+            lambda: reference_configurations(self.model, self.trajectory, R_d, q_start, node_times,
+                                             self.damping))
+        nodes = [scheduled_terms(self.model, qn, self.damping) for qn in configurations]
         object.__setattr__(self, "_node_times", node_times)
         object.__setattr__(self, "_nodes", nodes)
         # the nodes' discrete models at tau_L1 = 1: A and B do not depend on tau_L1 and e is linear in it,

@@ -448,3 +448,26 @@ def test_task_simplex_vertices_and_the_nominal_control() -> None:
     assert_allclose(optima[0], optima[1], rtol=1e-6)
     with pytest.raises(ValueError, match="controller.polytope"):
         LPVMPC(model, LineSE3(), polytope="box64")
+
+
+def test_reference_configurations_from_the_table_store_are_the_computed_ones(tmp_path) -> None:  # noqa: ANN001
+    """The task simplex's node configurations kept in a table store (as a command keeps them, for the
+    plan's controller and each run's) are the computed ones, bit for bit, and a controller of another
+    motion does not take them."""
+    from repro.table_store import TABLES, TableStore
+
+    def nodes(ctrl: LPVMPC) -> bytes:
+        return b"".join(np.asarray(a).tobytes() for node in ctrl._nodes for a in node)
+
+    computed = nodes(LPVMPC(UR5Flexible(), LineSE3(), horizon=2, polya_degree=1))
+    token = TABLES.set(TableStore.beside(tmp_path))
+    try:
+        written = nodes(LPVMPC(UR5Flexible(), LineSE3(), horizon=2, polya_degree=1))
+        (path,) = (tmp_path / "tables").rglob("*.npy")
+        read = nodes(LPVMPC(UR5Flexible(), LineSE3(), horizon=3, polya_degree=2))  # other LP, same nodes
+        other = LPVMPC(UR5Flexible(), LineSE3(duration=3.0), horizon=2, polya_degree=1)
+    finally:
+        TABLES.reset(token)
+    assert written == read == computed
+    assert len(list((tmp_path / "tables").rglob("*.npy"))) == 2 and path.exists()
+    assert nodes(other) != computed
