@@ -10,7 +10,7 @@ metrics.json and data/. Then, on the cache and the folders it filled:
 * ``repro paper=<key>`` for each paper (warm);
 * ``repro paper=all`` after one claim's tolerance changed (in a copy of the tree, so the repository is
   not edited; the copy's code, configs and cache are the same): only that paper's report is rewritten;
-* a 4-job sweep, serial and on 2 joblib workers (cache off).
+* a 4-job sweep, serial, on 2 joblib workers and on 2 workers of the fork launcher (cache off).
 
 Writes ``benchmarks/results.md`` (the tables) and ``benchmarks/results.json`` (the same numbers, for a
 script comparing two benchmarks). The MPC's time per step is ``benchmarks/mpc.py``'s, the UR5 model
@@ -149,11 +149,14 @@ def main() -> None:
               f"{record['all']['tolerance_changed_left_alone']} of {len(keys)} |"]
     serial = run_sweep([])
     parallel = run_sweep(["hydra/launcher=joblib", "hydra.launcher.n_jobs=2"])
+    forked = run_sweep(["hydra/launcher=fork", "hydra.launcher.n_jobs=2"])
     record["sweep"] = {"overrides": list(SWEEP), "serial_s": round(serial, 2), "joblib_2_s": round(parallel, 2),
-                       "speed_up": round(serial / parallel, 3)}
-    lines += ["", f"| sweep `{' '.join(SWEEP)}` (cache off) | wall [s] |", "|---|---|",
-              f"| serial (basic launcher) | {serial:.1f} |", f"| joblib, 2 workers | {parallel:.1f} |",
-              f"| speed-up | {serial / parallel:.2f} |"]
+                       "speed_up": round(serial / parallel, 3), "fork_2_s": round(forked, 2),
+                       "speed_up_fork": round(serial / forked, 3)}
+    lines += ["", f"| sweep `{' '.join(SWEEP)}` (cache off) | wall [s] | speed-up |", "|---|---|---|",
+              f"| serial (basic launcher) | {serial:.1f} | - |",
+              f"| joblib, 2 workers | {parallel:.1f} | {serial / parallel:.2f} |",
+              f"| fork (repro's launcher), 2 workers | {forked:.1f} | {serial / forked:.2f} |"]
     record["machine"]["load_1min_end"] = os.getloadavg()[0]
     text = "\n".join(lines) + "\n"
     (ROOT / "benchmarks" / "results.md").write_text(text)

@@ -91,7 +91,7 @@ def main() -> None:
                        "cores": os.cpu_count(), "load_at_end": load},
            "total_cpu_s": round(sum(r["cpu_s"] for r in rows), 2), "runs": rows}
     path.write_text(json.dumps(out, indent=1) + "\n")
-    print(f"| run | CPU [s] | wall [s] | simulated [s] | evaluations |\n|---|---|---|---|---|")
+    print("| run | CPU [s] | wall [s] | simulated [s] | evaluations |\n|---|---|---|---|---|")
     for r in sorted(rows, key=lambda r: -r["cpu_s"]):
         print(f"| {r['run']} | {r['cpu_s']:.2f} | {r['wall_s']:.2f} | {r['sim_s']:g} | {r['evaluations']} |")
     print(f"\ntotal CPU {out['total_cpu_s']} s over {len(rows)} runs; wrote {path}")

@@ -1,0 +1,1 @@
+"""repro's Hydra launcher plugin (Hydra finds launchers only under the ``hydra_plugins`` namespace)."""
