@@ -5,12 +5,15 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
+from repro.controllers.crctc import DirectCRCTC
 from repro.controllers.ctcrc import AdaptiveCTCRC
 from repro.controllers.output_redefinition import OutputRedefinition
 from repro.models.rt_robot import RTRobot
 from repro.models.two_flexible_link import TwoFlexibleLink
+from repro.models.xy_table import XYTable
 from repro.plant import PlantEffects
 from repro.simulation import ClosedLoop
+from repro.trajectories.circle import Circle
 from repro.trajectories.sinusoid import Sinusoid
 from repro.trajectories.triangle import Triangle
 
@@ -26,6 +29,11 @@ LOOPS = {
     "ctcrc_noise_saturation_friction": (lambda: ClosedLoop(
         RTRobot(), _ctcrc("analytical"),
         PlantEffects(noise_std=1e-3, noise_seed=2, saturation=[10.0, 50.0], coulomb=[0.5, 0.5, 0.5])), False),
+    "crctc_online_rigid": (lambda: ClosedLoop(XYTable(), DirectCRCTC(XYTable(), Circle())), True),
+    "crctc_online_sheared": (lambda: ClosedLoop(XYTable(kinematics="sheared", com_ratio=1.25), DirectCRCTC(
+        XYTable(kinematics="sheared", com_ratio=1.25), Circle())), True),
+    "crctc_saturation": (lambda: ClosedLoop(XYTable(), DirectCRCTC(XYTable(), Circle()),
+                                            PlantEffects(saturation=[0.5, 0.5])), False),
     "output_redefinition": (lambda: ClosedLoop(
         TwoFlexibleLink(), OutputRedefinition(TwoFlexibleLink(), Triangle(), dt_reference=0.05)), False),
 }
@@ -36,7 +44,7 @@ def test_loop_dynamics_is_dynamics_of_control_to_the_bit(name: str) -> None:
     """``loop_dynamics(t, x)`` gives the floats of ``dynamics(t, x, control(t, x))`` on the array route, and
     so does ``dynamics`` under a held input (a run's Result does not change), at states around the initial
     one, each point asked twice (the input's cache), with one loop per route so that neither route sees the
-    other's cache; the CTCRC loops without plant effects take the float route (``FloatLaw``,
+    other's cache; the CTCRC and CRCTC loops without plant effects take the float route (``FloatLaw``,
     ``FloatDynamics``), the others the fused array route."""
     build, floats = LOOPS[name]
     fused, split = build(), build()

@@ -30,7 +30,8 @@ import numpy as np
 from repro.analysis.periodic import periodic_linear, periodic_shooting
 from repro.analysis.reference_equation import PerfectTrackingReference
 from repro.controllers.base import ContinuousLaw, ControlOutput
-from repro.models.last_call import last_call
+from repro.models.base import EndEffectorFloats
+from repro.models.float_solve import solve3
 from repro.table_store import stored
 
 if TYPE_CHECKING:
@@ -76,6 +77,17 @@ def periodic_reference_table(model: Any, trajectory: Any, solver: str = "nonline
     from scipy.interpolate import CubicSpline  # on first use: it loads scipy.optimize (~0.2 s)
 
     return CubicSpline(t, table, bc_type="periodic")
+
+
+def _dot(a: list[float], b: list[float]) -> float:
+    """sum_i a_i b_i on floats (two or three entries)."""
+    return a[0] * b[0] + a[1] * b[1] + (a[2] * b[2] if len(a) == 3 else 0.0)
+
+
+def _matvec(A: list[list[float]], b: list[float]) -> list[float]:
+    """A b on floats, 3x3."""
+    return [A[0][0] * b[0] + A[0][1] * b[1] + A[0][2] * b[2], A[1][0] * b[0] + A[1][1] * b[1] + A[1][2] * b[2],
+            A[2][0] * b[0] + A[2][1] * b[1] + A[2][2] * b[2]]
 
 
 def _gain(name: str, values: Any, size: int) -> np.ndarray:
@@ -136,8 +148,16 @@ class DirectCRCTC(ContinuousLaw):
     _lam: np.ndarray = field(init=False, repr=False)
     _kd: np.ndarray = field(init=False, repr=False)
     _kp: np.ndarray = field(init=False, repr=False)
+    _gains: tuple[list[list[float]], ...] = field(init=False, repr=False, compare=False)  # Lambda, K_D, K_P
+    _h_pinv: list[list[float]] = field(init=False, repr=False, compare=False)  # H^+ (H constant)
+    _rig: tuple[int, ...] = field(init=False, repr=False, compare=False)  # model.rigid
+    _fl: int = field(init=False, repr=False, compare=False)  # model.flexible[0]
+    _row: int = field(init=False, repr=False, compare=False)  # model.unactuated[0]
 
     def __post_init__(self) -> None:
+        if not isinstance(self.model, EndEffectorFloats):
+            raise ValueError(f"controller (DirectCRCTC) needs a model with end-effector coordinates and its "
+                             f"terms on floats (EndEffectorFloats), got {type(self.model).__name__}")
         n_rigid = len(self.model.rigid)
         object.__setattr__(self, "_lam", _gain("Lambda", self.Lambda, n_rigid))
         object.__setattr__(self, "_kd", _gain("K_D", self.K_D, self.model.n))
@@ -151,6 +171,12 @@ class DirectCRCTC(ContinuousLaw):
         if self.periodic_law not in ("least_squares", "projected"):
             raise ValueError("controller.periodic_law must be 'least_squares' or 'projected', got "
                              f"{self.periodic_law!r}")
+        object.__setattr__(self, "_gains", (self._lam.tolist(), self._kd.tolist(), self._kp.tolist()))
+        H = self.model.input_matrix(np.zeros(self.model.n))
+        object.__setattr__(self, "_h_pinv", np.linalg.pinv(H).tolist())  # u = H^+ tau (eqs. 10, 23)
+        object.__setattr__(self, "_rig", tuple(self.model.rigid))
+        object.__setattr__(self, "_fl", int(self.model.flexible[0]))
+        object.__setattr__(self, "_row", int(self.model.unactuated[0]))
 
     @property
     def n_z(self) -> int:
@@ -191,54 +217,70 @@ class DirectCRCTC(ContinuousLaw):
             pd[self.model.flexible[0]] = rho_d
         return self.model.from_end_effector(p), self.model.psi_jacobian(p) @ pd
 
-    @last_call
-    def _input_pinv(self, H: np.ndarray) -> np.ndarray:
-        """The pseudo-inverse H^+ (the least-squares solution u = H^+ tau of H u = tau), kept for the last
-        H: the input matrix is constant for the XY-table, and its SVD is then taken once."""
-        return np.linalg.pinv(H)
-
-    def _solve(self, t: float, q: np.ndarray, qd: np.ndarray, z: np.ndarray) -> dict[str, Any]:
-        mdl = self.model
-        rig, fl, row = list(mdl.rigid), mdl.flexible[0], mdl.unactuated[0]
-        p = mdl.to_end_effector(q)
-        pd = mdl.end_effector_velocity(q, qd)
-        pos, vel, acc = self.trajectory(t)
-        e_rig = pos - p[rig]
+    def _law(self, t: float, q: list[float], qd: list[float], z: list[float]) -> dict[str, Any]:
+        """The law (5)-(10) at one instant on floats, from the model's terms on floats
+        (``EndEffectorFloats``, three coordinates): u, z', tau = A p_r'' + h, the errors e, e_r and the
+        residual."""
+        rig, fl, row = self._rig, self._fl, self._row
+        p, pd, Psi, Psi_rate = self.model.end_effector_floats(q, qd)
+        pos, vel, acc = (v.tolist() for v in self.trajectory(t))
+        lam, kd, kp = self._gains
+        e_rig = [pos[i] - p[j] for i, j in enumerate(rig)]
+        vel_err = [vel[i] - pd[j] for i, j in enumerate(rig)]
         rho_r, rho_rd, rho_rdd = self.flexible_reference(t, z)
-        pr_d = np.empty(mdl.n)
-        pr_d[rig] = vel + self._lam @ e_rig
+        pr_d = [0.0, 0.0, 0.0]
+        e = [0.0, 0.0, 0.0]
+        pr_dd = [0.0, 0.0, 0.0]
+        for i, j in enumerate(rig):
+            pr_d[j] = vel[i] + _dot(lam[i], e_rig)
+            e[j] = e_rig[i]
+            pr_dd[j] = acc[i] + _dot(lam[i], vel_err)
         pr_d[fl] = rho_rd
-        e = np.empty(mdl.n)
-        e[rig] = e_rig
         e[fl] = rho_r - p[fl]
-        e_r = pr_d - pd
-        Psi = mdl.psi_jacobian(p)
-        M = mdl.mass_matrix(q)
-        A = M @ Psi
-        G = M @ mdl.psi_jacobian_rate(p, pd) + mdl.coriolis_matrix(q, qd) @ Psi
-        h = G @ pr_d + np.linalg.solve(Psi.T, self._kd @ e_r + self._kp @ e) + mdl.forces(q, qd)
-        pr_dd = np.empty(mdl.n)
-        pr_dd[rig] = acc + self._lam @ (vel - pd[rig])
+        e_r = [pr_d[0] - pd[0], pr_d[1] - pd[1], pr_d[2] - pd[2]]
+        # A = M Psi, G p_r' = M Psi' p_r' + C Psi p_r' (eq. 7), h = G p_r' + Psi^-T (K_D e_r + K_P e) + K q + w
+        M, C_w, forces = self.model.dynamics_floats(q, qd, _matvec(Psi, pr_d))
+        A = [[M[i][0] * Psi[0][j] + M[i][1] * Psi[1][j] + M[i][2] * Psi[2][j] for j in range(3)]
+             for i in range(3)]
+        G_prd = _matvec(M, _matvec(Psi_rate, pr_d))
+        PsiT = [[Psi[0][0], Psi[1][0], Psi[2][0]], [Psi[0][1], Psi[1][1], Psi[2][1]],
+                [Psi[0][2], Psi[1][2], Psi[2][2]]]
+        fb = solve3(PsiT, [_dot(kd[i], e_r) + _dot(kp[i], e) for i in range(3)])
+        h = [G_prd[i] + C_w[i] + fb[i] + forces[i] for i in range(3)]
         # eq. (9): the flexible reference acceleration for which the unactuated row vanishes
-        row_rdd = -(A[row, rig] @ pr_dd[rig] + h[row]) / A[row, fl]
+        row_rdd = -(sum([A[row][j] * pr_dd[j] for j in rig]) + h[row]) / A[row][fl]
         projected = rho_rdd is not None and self.periodic_law == "projected"  # eq. (25)
         table_rdd = rho_rdd
         if rho_rdd is None or projected:
             rho_rdd = row_rdd
         pr_dd[fl] = rho_rdd
-        tau = A @ pr_dd + h
-        u = self._input_pinv(mdl.input_matrix(q)) @ tau  # eq. (10); eq. (23) when tau[row] != 0
+        tau = [_dot(A[i], pr_dd) + h[i] for i in range(3)]
+        u = [_dot(hp, tau) for hp in self._h_pinv]  # eq. (10); eq. (23) when tau[row] != 0
         # eq. (24)'s right-hand side tau[row] = A[row, fl] (rho_d'' - row_rdd); for eq. (25) tau[row] = 0 and
         # the same value is the size of (26)'s right-hand side, M* N (row_rdd - rho_d'') up to its factor
-        residual = float(A[row, fl] * (table_rdd - row_rdd)) if projected else float(tau[row])
-        return {"u": u, "z_dot": np.array([rho_rd, rho_rdd]), "tau": tau, "e": e, "e_r": e_r,
+        residual = A[row][fl] * (table_rdd - row_rdd) if projected else tau[row]
+        return {"u": u, "z_dot": [rho_rd, rho_rdd], "tau": tau, "e": e, "e_r": e_r,
                 "rho_r": rho_r, "row": row, "residual": residual}
+
+    def _solve(self, t: float, q: np.ndarray, qd: np.ndarray, z: np.ndarray) -> dict[str, Any]:
+        """``_law`` at array arguments, its vectors as arrays."""
+        out = self._law(t, np.asarray(q, dtype=float).tolist(), np.asarray(qd, dtype=float).tolist(),
+                        np.asarray(z, dtype=float).tolist())
+        for key in ("u", "z_dot", "tau", "e", "e_r"):
+            out[key] = np.array(out[key])
+        return out
+
+    def evaluate_floats(self, t: float, q: list[float], qd: list[float],
+                        z: list[float]) -> tuple[list[float], list[float]]:
+        """``evaluate`` on floats (the closed loop's float route; the law keeps no samples)."""
+        out = self._law(t, q, qd, z)
+        return out["u"], out["z_dot"] if self.reference == "online" else []
 
     def evaluate(self, t: float, q: np.ndarray, qd: np.ndarray, z: np.ndarray) -> ControlOutput:
         """Input (10) and the reference-equation state derivative (9)."""
-        out = self._solve(t, q, qd, z)
-        z_dot = out["z_dot"] if self.reference == "online" else np.zeros(0)
-        return ControlOutput(out["u"], z_dot)
+        u, z_dot = self.evaluate_floats(t, np.asarray(q, dtype=float).tolist(),
+                                        np.asarray(qd, dtype=float).tolist(), np.asarray(z, dtype=float).tolist())
+        return ControlOutput(np.array(u), np.array(z_dot))
 
     def signals(self, t: float, q: np.ndarray, qd: np.ndarray, z: np.ndarray) -> dict[str, float]:
         """Flexible reference, errors and the residual of the unactuated row (eq. 24) at one sample."""

@@ -13,7 +13,7 @@ the first kind, which makes the skew-symmetry hold by construction.
 
 from __future__ import annotations
 
-from typing import Any, Protocol, runtime_checkable
+from typing import Any, Protocol, Sequence, runtime_checkable
 
 import numpy as np
 
@@ -78,6 +78,23 @@ class EndEffectorCoordinates(Protocol):
 
     def psi_jacobian(self, p: np.ndarray) -> np.ndarray:
         """d q / d p at p."""
+
+
+@runtime_checkable
+class EndEffectorFloats(Protocol):
+    """A model with end-effector coordinates p (q = psi(p)) and a constant input matrix, whose terms a law
+    in end-effector coordinates needs are written on Python floats (the CRCTC law's float route)."""
+
+    def end_effector_floats(self, q: Sequence[float], qd: Sequence[float]
+                            ) -> tuple[list[float], list[float], list[list[float]], list[list[float]]]:
+        """(p, p', Psi(p), Psi'(p, p')) at (q, q'), Psi = d psi / d p."""
+
+    def dynamics_floats(self, q: Sequence[float], qd: Sequence[float], w: Sequence[float]
+                        ) -> tuple[list[list[float]], list[float], list[float]]:
+        """(M(q), C(q, q') w, forces(q, q')) with the Christoffel C of ``coriolis_matrix``."""
+
+    def input_matrix(self, q: np.ndarray) -> np.ndarray:
+        """H, (n, m), the same at every q."""
 
 
 def christoffel_coriolis(dM: np.ndarray, qd: np.ndarray) -> np.ndarray:

@@ -33,6 +33,7 @@ from typing import Sequence
 import numpy as np
 
 from repro.models.base import MechanicalModel, require_positive
+from repro.models.float_solve import solve3
 from repro.models.last_call import last_call
 
 _H = np.array([[1.0, 0.0], [0.0, 1.0], [0.0, 0.0]])
@@ -189,6 +190,106 @@ class XYTable(MechanicalModel):
         dje = np.array([[0.0, c, 0.0], [c, 0.0, -c], [0.0, -c, 0.0]])
         return self.m_e * (np.einsum("ki,j->kij", dje, je) + np.einsum("i,kj->kij", je, dje))
 
+    def dynamics_floats(self, q: Sequence[float], qd: Sequence[float], w: Sequence[float]
+                        ) -> tuple[list[list[float]], list[float], list[float]]:
+        """(M(q), C(q, q') w, forces(q, q')) in closed form on floats (the float routes of the loop and of
+        the CRCTC law), with the Christoffel C of ``coriolis_matrix``; equal to the array terms to
+        rounding (tested).
+
+        C w = 1/2 [M' w + (sum_j w_j dM/dq_j) q' - (w^T dM/dq_i q')_i] (``christoffel_coriolis``), and M
+        depends on q only through two coordinates, which gives each of the three terms from two
+        matrices. Rigid transverse (``_rigid_parts``): theta = atan(rho) and s = d/2 + r phi2, with
+        dM/dphi1 = -dM/dphi3 = b P, dM/dphi2 = r Q, P = dM/dtheta, Q = dM/ds, b = r cos^2(theta)/d
+        (= d theta/d phi1 and the weight of theta' in v = B q'); M = D + B^T N B entry by entry,
+        M[0, 1] = 0. Sheared transverse: M = M_0 + m_e J_e^T J_e with J_e linear in q, dJ_e/dq = E
+        symmetric, so that C w = m_e J_e^T (q'^T E w).
+        """
+        r, d = self.r, self.d
+        q0, q1, q2 = q[0], q[1], q[2]
+        v0, v1, v2 = qd[0], qd[1], qd[2]
+        w0, w1, w2 = w[0], w[1], w[2]
+        rho = r * (q0 - q2) / d
+        r2 = r * r
+        mt, me = self.m_t, self.m_e
+        if self.is_rigid:
+            S2 = 1.0 + rho * rho
+            S = math.sqrt(S2)
+            c, sn = 1.0 / S, rho / S
+            s = 0.5 * d + r * q1
+            a = 0.5 * d * self.com_ratio
+            b = r / (d * S2)
+            mass = mt * a + me * s
+            n02 = mass * c
+            n22 = mt * (a * a + self.l**2 / 12.0) + me * s * s
+            t02 = -mass * sn  # d n02 / d theta
+            bb = b * b
+            m02 = r * b * n02 - bb * n22
+            m12 = r2 * me * sn
+            M = [[self.J1 + r2 * self.m_s + bb * n22, 0.0, m02],
+                 [0.0, self.J2 + r2 * me, m12],
+                 [m02, m12, r2 * self.m_s + r2 * (mt + me) - 2.0 * r * b * n02 + bb * n22]]
+            # P = dM/dtheta (db/dtheta = -2 b rho, d sin/dtheta = cos) with P[0, 1] = P[1, 1] = 0, and
+            # Q = dM/ds, whose row and column 1 vanish
+            p_b = r * b * (t02 - 2.0 * rho * n02)
+            p_n = 4.0 * bb * rho * n22
+            P00, P02, P12, P22 = -p_n, p_b + p_n, r2 * me * c, -2.0 * p_b - p_n
+            q_n = 2.0 * bb * me * s
+            q_b = r * b * me * c
+            Q00, Q02, Q22 = q_n, q_b - q_n, q_n - 2.0 * q_b
+            th_d, s_d = b * (v0 - v2), r * v1  # theta', s' along q'
+            om_th, om_s = b * (w0 - w2), r * w1  # the same weights on w
+            Pw = [P00 * w0 + P02 * w2, P12 * w2, P02 * w0 + P12 * w1 + P22 * w2]
+            Pv = [P00 * v0 + P02 * v2, P12 * v2, P02 * v0 + P12 * v1 + P22 * v2]
+            Qw = [Q00 * w0 + Q02 * w2, 0.0, Q02 * w0 + Q22 * w2]
+            Qv = [Q00 * v0 + Q02 * v2, 0.0, Q02 * v0 + Q22 * v2]
+            alpha = w0 * Pv[0] + w1 * Pv[1] + w2 * Pv[2]  # w^T P q'
+            beta = w0 * Qv[0] + w2 * Qv[2]  # w^T Q q'
+            third = [b * alpha, r * beta, -b * alpha]
+            Cw = [0.5 * (th_d * Pw[i] + s_d * Qw[i] + om_th * Pv[i] + om_s * Qv[i] - third[i])
+                  for i in range(3)]
+        else:
+            beta_t = self.l**2 / (12.0 * d * d)
+            right = 0.5 * self.com_ratio
+            left = 1.0 - right
+            sigma = 0.5 + r * q1 / d
+            je = [r * sigma, r * rho, r * (1.0 - sigma)]
+            mtr = mt * r2
+            m_rl = mtr * (right * left - beta_t)
+            diag = [self.J1 + r2 * self.m_s + mtr * (right * right + beta_t), self.J2 + r2 * me,
+                    r2 * self.m_s + mtr * (left * left + beta_t)]
+            m_e02 = me * je[0] * je[2] + m_rl
+            m_e01, m_e12 = me * je[0] * je[1], me * je[1] * je[2]
+            M = [[diag[0] + me * je[0] * je[0], m_e01, m_e02],
+                 [m_e01, diag[1] + me * je[1] * je[1], m_e12],
+                 [m_e02, m_e12, diag[2] + me * je[2] * je[2]]]
+            e = r2 / d  # E = e [[0, 1, 0], [1, 0, -1], [0, -1, 0]]
+            vEw = e * (v1 * w0 + (v0 - v2) * w1 - v1 * w2)
+            Cw = [me * je[i] * vEw for i in range(3)]
+        return M, Cw, self._forces_floats(q0, q2, qd)
+
+    def _forces_floats(self, q0: float, q2: float, qd: Sequence[float]) -> list[float]:
+        """``forces`` on floats: k r^2 (phi1 - phi3) on phi1 and phi3, r w_i sign(r phi_i')."""
+        r, v_s = self.r, self.friction_smoothing
+        spring = self.k * r * r * (q0 - q2)
+        if v_s > 0:
+            fr = [r * wi * math.tanh(r * vi / v_s) for wi, vi in zip(self.w, qd)]
+        else:
+            fr = [r * wi * float((vi > 0) - (vi < 0)) for wi, vi in zip(self.w, qd)]
+        return [spring + fr[0], fr[1], fr[2] - spring]
+
+    def accelerations(self, q: np.ndarray, qd: np.ndarray, u: np.ndarray) -> np.ndarray:
+        """Forward dynamics q'' = M^-1 (H u - C q' - forces) (eq. 1), on floats (``accelerations_floats``;
+        equal to the generic ``MechanicalModel.accelerations`` to rounding, tested)."""
+        return np.array(self.accelerations_floats(np.asarray(q, dtype=float).tolist(),
+                                                  np.asarray(qd, dtype=float).tolist(),
+                                                  np.asarray(u, dtype=float).tolist()))
+
+    def accelerations_floats(self, q: list[float], qd: list[float], u: list[float]) -> list[float]:
+        """q'' from M(q), C(q, q') q' and the forces of ``dynamics_floats`` by a 3x3 solve, on floats
+        (the closed loop's float route); H u = [u1, u2, 0]."""
+        M, Cv, f = self.dynamics_floats(q, qd, qd)
+        return solve3(M, [u[0] - Cv[0] - f[0], u[1] - Cv[1] - f[1], -Cv[2] - f[2]])
+
     def stiffness_matrix(self) -> np.ndarray:
         """K = k r^2 [[1,0,-1],[0,0,0],[-1,0,1]] [N m/rad] (eq. 27; k in N/m at the rims)."""
         return self._K.copy()
@@ -319,3 +420,31 @@ class XYTable(MechanicalModel):
         rhod = self.r * (qd[0] - qd[2]) / self.d
         yd = (self.r * qd[1] - g_rho * rhod) / g_y
         return np.array([self.r * qd[2] + rhod * (y + 0.5 * self.d) + rho * yd, yd, rhod])
+
+    def end_effector_floats(self, q: Sequence[float], qd: Sequence[float]
+                            ) -> tuple[list[float], list[float], list[list[float]], list[list[float]]]:
+        """(p, p', Psi(p), Psi'(p, p')) at (q, q') on floats (the CRCTC law's float route): the closed
+        forms of ``to_end_effector``, ``end_effector_velocity``, ``psi_jacobian`` and
+        ``psi_jacobian_rate``, equal to them to rounding (tested)."""
+        r, d = self.r, self.d
+        h = 0.5 * d
+        rho = r * (q[0] - q[2]) / d
+        rhod = r * (qd[0] - qd[2]) / d
+        if self.is_rigid:
+            S = math.sqrt(1.0 + rho * rho)
+            yl = (h + r * q[1]) / S  # y + d/2
+            g_y, g_rho = S, yl * rho / S
+        else:
+            yl = r * q[1] + h
+            g_y, g_rho = 1.0, 0.0
+        y = yl - h
+        yd = (r * qd[1] - g_rho * rhod) / g_y
+        p = [r * q[2] + rho * yl, y, rho]
+        pd = [r * qd[2] + rhod * yl + rho * yd, yd, rhod]
+        Psi = [[1.0 / r, -rho / r, (h - y) / r], [0.0, g_y / r, g_rho / r], [1.0 / r, -rho / r, -yl / r]]
+        if self.is_rigid:
+            row = [0.0, rho * rhod / S / r, (yd * rho / S + yl * rhod / (S * S * S)) / r]
+        else:
+            row = [0.0, 0.0, 0.0]
+        Psi_rate = [[0.0, -rhod / r, -yd / r], row, [0.0, -rhod / r, -yd / r]]
+        return p, pd, Psi, Psi_rate

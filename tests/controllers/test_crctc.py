@@ -255,6 +255,83 @@ def test_projected_law_satisfies_all_three_equations(periodic: DirectCRCTC) -> N
         assert np.abs(pr["u"] - ls["u"]).max() > 1e-6
 
 
+@dataclass(frozen=True)
+class SineReference(DirectCRCTC):
+    """DirectCRCTC whose periodic flexible reference is a given sinusoid instead of the off-line table (the
+    law's algebra does not depend on where rho_d comes from, and the table takes seconds per model)."""
+
+    def flexible_reference(self, t: float, z: np.ndarray) -> tuple[float, float, float | None]:
+        if self.reference == "online":
+            return super().flexible_reference(t, z)
+        w = np.pi
+        return 0.02 * np.sin(w * t), 0.02 * w * np.cos(w * t), -0.02 * w * w * np.sin(w * t)
+
+
+def array_law(ctrl: DirectCRCTC, t: float, q: np.ndarray, qd: np.ndarray,
+              z: np.ndarray) -> tuple[np.ndarray, np.ndarray, float]:
+    """(u, z', residual) of eqs. (5)-(10), (23), (25) from the model's array terms: A = M Psi,
+    G = M Psi' + C Psi with the Christoffel C of ``coriolis_matrix``, numpy's solve and pseudo-inverse (the
+    route the law took before it was written on floats)."""
+    mdl = ctrl.model
+    rig, fl, row = list(mdl.rigid), mdl.flexible[0], mdl.unactuated[0]
+    lam, kd, kp = ctrl._lam, ctrl._kd, ctrl._kp
+    p = mdl.to_end_effector(q)
+    pd = mdl.end_effector_velocity(q, qd)
+    pos, vel, acc = ctrl.trajectory(t)
+    rho_r, rho_rd, rho_rdd = ctrl.flexible_reference(t, z)
+    pr_d = np.concatenate([vel + lam @ (pos - p[rig]), [rho_rd]])
+    e = np.concatenate([pos - p[rig], [rho_r - p[fl]]])
+    Psi = mdl.psi_jacobian(p)
+    M = mdl.mass_matrix(q)
+    A = M @ Psi
+    G = M @ mdl.psi_jacobian_rate(p, pd) + mdl.coriolis_matrix(q, qd) @ Psi
+    h = G @ pr_d + np.linalg.solve(Psi.T, kd @ (pr_d - pd) + kp @ e) + mdl.forces(q, qd)
+    pr_dd = np.concatenate([acc + lam @ (vel - pd[rig]), [0.0]])
+    row_rdd = -(A[row, rig] @ pr_dd[rig] + h[row]) / A[row, fl]
+    projected = rho_rdd is not None and ctrl.periodic_law == "projected"
+    pr_dd[fl] = row_rdd if rho_rdd is None or projected else rho_rdd
+    tau = A @ pr_dd + h
+    u = np.linalg.pinv(mdl.input_matrix(q)) @ tau
+    residual = float(A[row, fl] * (rho_rdd - row_rdd)) if projected else float(tau[row])
+    return u, np.array([rho_rd, pr_dd[fl]]), residual
+
+
+@pytest.mark.parametrize("law", ["online", "least_squares", "projected"])
+@pytest.mark.parametrize("friction", [True, False], ids=["friction", "frictionless"])
+@pytest.mark.parametrize("com_ratio", [1.0, 1.25])
+@pytest.mark.parametrize("kinematics", ["rigid", "sheared"])
+def test_law_on_floats_is_the_array_law(kinematics: str, com_ratio: float, friction: bool, law: str) -> None:
+    """The law on floats (``_law``, the closed loop's float route, also behind ``evaluate``) gives the u, z'
+    and residual of the same equations from the model's matrices (``array_law``) to 1e-12, for both
+    kinematics, both centres of mass, with and without friction, for the on-line reference and the periodic
+    one with the least-squares (23) and projected (25) laws, with a full (non-diagonal) K_P, at states off
+    the desired motion. The on-line residual tau[row] vanishes to rounding (compared to 1e-12 of |tau|)."""
+    model = XYTable(kinematics=kinematics, com_ratio=com_ratio, w=(30.0, 9.0, 20.0) if friction else (0.0,) * 3)
+    ref, periodic_law = ("online", "least_squares") if law == "online" else ("periodic", law)
+    ctrl = SineReference(model, Circle(), Lambda=LAMBDA, K_D=K_D,
+                         K_P=[[100.0, 5.0, 0.0], [5.0, 80.0, 0.0], [0.0, 0.0, 1.5]], reference=ref,
+                         periodic_law=periodic_law)
+    rng = np.random.default_rng(67)
+    for _ in range(20):
+        t, q, qd, z = random_point(ctrl, rng)
+        z = z if ref == "online" else np.zeros(0)
+        u_ref, z_dot_ref, residual_ref = array_law(ctrl, t, q, qd, z)
+        out = ctrl.evaluate(t, q, qd, z)
+        sol = ctrl._solve(t, q, qd, z)
+        assert_allclose(out.u, u_ref, rtol=1e-12, atol=0.0)
+        assert_allclose(sol["z_dot"], z_dot_ref, rtol=1e-12, atol=0.0)
+        assert_allclose(out.z_dot, z_dot_ref if ref == "online" else np.zeros(0), rtol=1e-12, atol=0.0)
+        scale = 1e-12 * np.abs(sol["tau"]).max() if law == "online" else 0.0
+        assert_allclose(sol["residual"], residual_ref, rtol=1e-12, atol=scale)
+        assert ctrl.evaluate_floats(t, q.tolist(), qd.tolist(), z.tolist()) == (out.u.tolist(), out.z_dot.tolist())
+
+
+def test_model_without_float_terms_raises() -> None:
+    """A model that lacks the terms on floats (``EndEffectorFloats``) is refused with a clear error."""
+    with pytest.raises(ValueError, match="EndEffectorFloats"):
+        DirectCRCTC(object(), Circle())
+
+
 @pytest.mark.parametrize(("kwargs", "key"), [
     ({"Lambda": (5.0, 5.0, 5.0)}, r"controller\.Lambda"),
     ({"K_D": (20.0, -1.0, 1.0)}, r"controller\.K_D"),

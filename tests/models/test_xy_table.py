@@ -12,6 +12,7 @@ from numpy.testing import assert_allclose
 from scipy.integrate import solve_ivp
 from scipy.optimize import brentq
 
+from repro.models.base import MechanicalModel
 from repro.models.xy_table import KINEMATICS, XYTable
 
 N_SAMPLES = 50
@@ -441,3 +442,43 @@ def test_invalid_parameters_raise(kwargs: dict, key: str) -> None:
     """Meaningless parameters raise ValueError naming the configuration key."""
     with pytest.raises(ValueError, match=key):
         XYTable(**kwargs)
+
+
+@pytest.mark.parametrize("friction", ["smoothed", "exact", "none"])
+def test_dynamics_floats_match_the_array_terms(model: XYTable, friction: str) -> None:
+    """XYTable.dynamics_floats (closed form on floats: M entry by entry, C(q, q') w from dM/dtheta and
+    dM/ds or from J_e) gives M(q), the Christoffel C(q, q') w of ``coriolis_matrix`` (mass_matrix_derivatives
+    and einsum) at a w other than q', and the forces, to 1e-12, for both kinematics and centres of mass
+    and smoothed, exact or no friction; the forward dynamics on floats (``accelerations``, through
+    ``accelerations_floats``) is the generic M^-1 (H u - C q' - forces) of ``MechanicalModel`` to 1e-12.
+    Entries that are zero in closed form (M[0, 1] of the rigid transverse) are compared to 1e-14 of the
+    largest entry."""
+    mdl = {"smoothed": model, "exact": dataclasses.replace(model, friction_smoothing=0.0),
+           "none": dataclasses.replace(model, w=(0.0, 0.0, 0.0))}[friction]
+    rng = np.random.default_rng(53)
+    for _ in range(N_SAMPLES):
+        _, q, qd = random_state(mdl, rng)
+        w = rng.uniform(-10.0, 10.0, size=3)
+        u = rng.uniform(-2.0, 2.0, size=2)
+        M, C_w, forces = mdl.dynamics_floats(q.tolist(), qd.tolist(), w.tolist())
+        M_ref = mdl.mass_matrix(q)
+        assert_allclose(M, M_ref, rtol=1e-12, atol=1e-14 * np.abs(M_ref).max())
+        assert_allclose(C_w, mdl.coriolis_matrix(q, qd) @ w, rtol=1e-12, atol=0.0)
+        assert_allclose(forces, mdl.forces(q, qd), rtol=1e-12, atol=0.0)
+        qdd = mdl.accelerations(q, qd, u)
+        assert_allclose(qdd, MechanicalModel.accelerations(mdl, q, qd, u), rtol=1e-12, atol=0.0)
+        assert mdl.accelerations_floats(q.tolist(), qd.tolist(), u.tolist()) == qdd.tolist()
+
+
+def test_end_effector_floats_match_the_array_terms(model: XYTable) -> None:
+    """XYTable.end_effector_floats gives p, p', Psi(p) and Psi'(p, p') of to_end_effector,
+    end_effector_velocity, psi_jacobian and psi_jacobian_rate to 1e-12 (exact zeros compared exactly)."""
+    rng = np.random.default_rng(59)
+    for _ in range(N_SAMPLES):
+        _, q, qd = random_state(model, rng)
+        p, pd, Psi, Psi_rate = model.end_effector_floats(q.tolist(), qd.tolist())
+        p_ref, pd_ref = model.to_end_effector(q), model.end_effector_velocity(q, qd)
+        assert_allclose(p, p_ref, rtol=1e-12, atol=0.0)
+        assert_allclose(pd, pd_ref, rtol=1e-12, atol=0.0)
+        assert_allclose(Psi, model.psi_jacobian(p_ref), rtol=1e-12, atol=0.0)
+        assert_allclose(Psi_rate, model.psi_jacobian_rate(p_ref, pd_ref), rtol=1e-12, atol=0.0)
