@@ -27,6 +27,7 @@ from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
+from repro.analysis.float_spline import FloatPPoly
 from repro.analysis.periodic import periodic_linear, periodic_shooting
 from repro.analysis.reference_equation import PerfectTrackingReference
 from repro.controllers.base import ContinuousLaw, ControlOutput
@@ -153,6 +154,7 @@ class DirectCRCTC(ContinuousLaw):
     _rig: tuple[int, ...] = field(init=False, repr=False, compare=False)  # model.rigid
     _fl: int = field(init=False, repr=False, compare=False)  # model.flexible[0]
     _row: int = field(init=False, repr=False, compare=False)  # model.unactuated[0]
+    _table: FloatPPoly | None = field(init=False, repr=False, compare=False, default=None)  # on first use
 
     def __post_init__(self) -> None:
         if not isinstance(self.model, EndEffectorFloats):
@@ -189,11 +191,16 @@ class DirectCRCTC(ContinuousLaw):
         return periodic_reference_table(self.model, self.trajectory, self.periodic_solver)
 
     def flexible_reference(self, t: float, z: np.ndarray) -> tuple[float, float, float | None]:
-        """(rho_r, rho_r', rho_r'') with rho_r'' None when the reference equation gives it."""
+        """(rho_r, rho_r', rho_r'') with rho_r'' None when the reference equation gives it; the periodic one
+        from ``periodic_reference``'s spline, evaluated on floats (``FloatPPoly``, the same floats)."""
         if self.reference == "online":
             return float(z[0]), float(z[1]), None
-        rho, rho_d, rho_dd = self.periodic_reference()(t % float(self.trajectory.period))
-        return float(rho), float(rho_d), float(rho_dd)
+        table = self._table
+        if table is None:  # the spline's pieces on floats: its values to the bit, at a tenth of the cost
+            table = FloatPPoly.of(self.periodic_reference())
+            object.__setattr__(self, "_table", table)
+        rho, rho_d, rho_dd = table(t % float(self.trajectory.period))
+        return rho, rho_d, rho_dd
 
     def initial_state(self, t0: float, q0: np.ndarray, qd0: np.ndarray) -> np.ndarray:
         """The on-line reference starts at the actual flexible state (no flexible error at t0)."""

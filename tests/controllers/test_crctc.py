@@ -211,6 +211,16 @@ def test_periodic_reference(periodic: DirectCRCTC) -> None:
 
 
 @pytest.mark.slow
+def test_flexible_reference_is_the_spline_to_the_bit(periodic: DirectCRCTC) -> None:
+    """The periodic flexible reference the law reads (on floats) is the periodic spline's value at t
+    modulo the period, to the bit, over several periods."""
+    spline = periodic.periodic_reference()
+    period = float(periodic.trajectory.period)
+    for t in np.random.default_rng(73).uniform(0.0, 5.0 * period, 200):
+        assert list(periodic.flexible_reference(t, np.zeros(0))) == spline(t % period).tolist()
+
+
+@pytest.mark.slow
 def test_periodic_reference_from_the_table_store_is_the_computed_one(periodic: DirectCRCTC,
                                                                       tmp_path) -> None:  # noqa: ANN001
     """The table kept in a table store (as a command keeps it beside its cache) gives the spline the
