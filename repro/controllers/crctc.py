@@ -157,9 +157,10 @@ class DirectCRCTC(ContinuousLaw):
     _table: FloatPPoly | None = field(init=False, repr=False, compare=False, default=None)  # on first use
 
     def __post_init__(self) -> None:
-        if not isinstance(self.model, EndEffectorFloats):
-            raise ValueError(f"controller (DirectCRCTC) needs a model with end-effector coordinates and its "
-                             f"terms on floats (EndEffectorFloats), got {type(self.model).__name__}")
+        if not isinstance(self.model, EndEffectorFloats) or self.model.n != 3:
+            raise ValueError(f"controller (DirectCRCTC) needs a model of three coordinates with end-effector "
+                             f"coordinates and its terms on floats (EndEffectorFloats), got "
+                             f"{type(self.model).__name__}")
         n_rigid = len(self.model.rigid)
         object.__setattr__(self, "_lam", _gain("Lambda", self.Lambda, n_rigid))
         object.__setattr__(self, "_kd", _gain("K_D", self.K_D, self.model.n))

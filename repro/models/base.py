@@ -85,6 +85,8 @@ class EndEffectorFloats(Protocol):
     """A model with end-effector coordinates p (q = psi(p)) and a constant input matrix, whose terms a law
     in end-effector coordinates needs are written on Python floats (the CRCTC law's float route)."""
 
+    n: int  # generalised coordinates
+
     def end_effector_floats(self, q: Sequence[float], qd: Sequence[float]
                             ) -> tuple[list[float], list[float], list[list[float]], list[list[float]]]:
         """(p, p', Psi(p), Psi'(p, p')) at (q, q'), Psi = d psi / d p."""
