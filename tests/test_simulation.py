@@ -35,7 +35,9 @@ LOOPS = {
     "crctc_saturation": (lambda: ClosedLoop(XYTable(), DirectCRCTC(XYTable(), Circle()),
                                             PlantEffects(saturation=[0.5, 0.5])), False),
     "output_redefinition": (lambda: ClosedLoop(
-        TwoFlexibleLink(), OutputRedefinition(TwoFlexibleLink(), Triangle(), dt_reference=0.05)), False),
+        TwoFlexibleLink(), OutputRedefinition(TwoFlexibleLink(), Triangle(), dt_reference=0.05)), True),
+    "output_redefinition_exact": (lambda: ClosedLoop(TwoFlexibleLink(EI=1.0e4), OutputRedefinition(
+        TwoFlexibleLink(EI=1.0e4), Triangle(), coupling="exact", dt_reference=0.05)), True),
 }
 
 
@@ -44,7 +46,7 @@ def test_loop_dynamics_is_dynamics_of_control_to_the_bit(name: str) -> None:
     """``loop_dynamics(t, x)`` gives the floats of ``dynamics(t, x, control(t, x))`` on the array route, and
     so does ``dynamics`` under a held input (a run's Result does not change), at states around the initial
     one, each point asked twice (the input's cache), with one loop per route so that neither route sees the
-    other's cache; the CTCRC and CRCTC loops without plant effects take the float route (``FloatLaw``,
+    other's cache; the loops without plant effects take the float route (``FloatLaw``,
     ``FloatDynamics``), the others the fused array route."""
     build, floats = LOOPS[name]
     fused, split = build(), build()

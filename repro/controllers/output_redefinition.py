@@ -33,6 +33,7 @@ Desired outputs: ``y_di = q_rdi + a_i q_fdi`` from the quasi-static reference (1
 
 from __future__ import annotations
 
+from collections.abc import Sequence
 from dataclasses import dataclass, field
 from typing import Any
 
@@ -58,6 +59,27 @@ def two_gains(name: str, values: Any) -> np.ndarray:
         raise ValueError(f"controller.{name} needs 2 finite positive entries (link 1, link 2), got "
                          f"{np.atleast_1d(g).tolist()}")
     return g
+
+
+def _hierarchical_torque(M: Sequence[Sequence[float]], c: Sequence[float], a: Sequence[float],
+                         elastic: Sequence[float], u: Sequence[float], other: Sequence[float]) -> list[float]:
+    """tau of (26) and (35) on Python floats from M, C q', the weights a_i, K_fi q_fi + D_fi q_fi', the new
+    inputs u and the other link's desired rigid accelerations [q_rd1'', q_rd2'']."""
+    (M00, M01, M02, _), (M10, M11, _, M13), (M20, M21, M22, _), (M30, M31, _, M33) = M
+    a0, a1 = a
+    c0, c1, c2, c3 = c
+    el0, el1 = elastic
+    u0, u1 = u
+    o0, o1 = other
+    m1, m2 = M22 - a0 * M20, M33 - a1 * M31
+    if min(abs(m1), abs(m2)) < 1e-12:
+        raise ZeroDivisionError(f"alpha makes M33 - a1 M31 = {m1:.3g} or M44 - a2 M42 = {m2:.3g} vanish "
+                                "(the singular weights of eqs. 25, 34)")
+    g1 = (M02 - a0 * M00) / m1
+    g2 = (M13 - a1 * M11) / m2
+    tau1 = (M00 - g1 * M20) * u0 + (M01 - g1 * M21) * o1 + c0 - g1 * c2 - g1 * el0
+    tau2 = (M10 - g2 * M30) * o0 + (M11 - g2 * M31) * u1 + c1 - g2 * c3 - g2 * el1
+    return [tau1, tau2]
 
 
 @dataclass(frozen=True)
@@ -113,6 +135,7 @@ class OutputRedefinition(ContinuousLaw):
     _kd: np.ndarray = field(init=False, repr=False)
     _ref: QuasiStaticReference = field(init=False, repr=False)
     _terms: tuple = field(init=False, repr=False)  # (a, K_f, D_f): weights and modal stiffness, damping
+    _float_terms: tuple = field(init=False, repr=False)  # (a, K_f, D_f, K_p, K_d) as tuples of floats
 
     n_z = 0
 
@@ -131,6 +154,8 @@ class OutputRedefinition(ContinuousLaw):
         object.__setattr__(self, "_terms", (np.array([self.alpha1, self.alpha2]) * self.model.beta,
                                             np.diag(self.model.stiffness_matrix())[2:],
                                             np.diag(self.model.damping_matrix())[2:]))
+        object.__setattr__(self, "_float_terms", tuple(tuple(v.tolist()) for v in (*self._terms, self._kp,
+                                                                                 self._kd)))
         object.__setattr__(self, "_ref", quasi_static_reference(self.model, self.trajectory,
                                                                 float(self.dt_reference), self.elbow))
 
@@ -188,21 +213,44 @@ class OutputRedefinition(ContinuousLaw):
             qf_dd = -np.linalg.solve(Mt, M[2:, :2] @ u + c[2:] + elastic)
             return M[:2, :2] @ (u - a * qf_dd) + M[:2, 2:] @ qf_dd + c[:2]
         # the scalar laws on Python floats (the same operations as on numpy's scalars, with less overhead)
-        (M00, M01, M02, _), (M10, M11, _, M13), (M20, M21, M22, _), (M30, M31, _, M33) = M.tolist()
-        a0, a1 = a.tolist()
-        c0, c1, c2, c3 = c.tolist()
-        el0, el1 = elastic.tolist()
-        u0, u1 = np.asarray(u, dtype=float).tolist()
-        o0, o1 = np.asarray(qdd_other, dtype=float).tolist()
-        m1, m2 = M22 - a0 * M20, M33 - a1 * M31
-        if min(abs(m1), abs(m2)) < 1e-12:
-            raise ZeroDivisionError(f"alpha makes M33 - a1 M31 = {m1:.3g} or M44 - a2 M42 = {m2:.3g} vanish "
-                                    "(the singular weights of eqs. 25, 34)")
-        g1 = (M02 - a0 * M00) / m1
-        g2 = (M13 - a1 * M11) / m2
-        tau1 = (M00 - g1 * M20) * u0 + (M01 - g1 * M21) * o1 + c0 - g1 * c2 - g1 * el0
-        tau2 = (M10 - g2 * M30) * o0 + (M11 - g2 * M31) * u1 + c1 - g2 * c3 - g2 * el1
-        return np.array([tau1, tau2])
+        return np.array(_hierarchical_torque(M.tolist(), c.tolist(), a.tolist(), elastic.tolist(),
+                                             np.asarray(u, dtype=float).tolist(),
+                                             np.asarray(qdd_other, dtype=float).tolist()))
+
+    def evaluate_floats(self, t: float, q: list[float], qd: list[float],
+                        z: list[float]) -> tuple[list[float], list[float]]:
+        """The torques of ``evaluate`` on Python floats (the closed loop's float route): the u of (27), (36)
+        by the same operations as on arrays, M and C q' of ``TwoFlexibleLink.inertia_floats`` (the forward
+        dynamics reuses them at the same state), (26), (35) or the exact law (a 2 x 2 solve by Cramer's
+        rule) on floats."""
+        ydd, yd_d, y_d, other = self._desired_floats(t)
+        (a0, a1), kf, df, (kp0, kp1), (kd0, kd1) = self._float_terms
+        u = [ydd[0] + kd0 * (yd_d[0] - (qd[0] + a0 * qd[2])) + kp0 * (y_d[0] - (q[0] + a0 * q[2])),
+             ydd[1] + kd1 * (yd_d[1] - (qd[1] + a1 * qd[3])) + kp1 * (y_d[1] - (q[1] + a1 * q[3]))]
+        M, c = self.model.inertia_floats(q, qd)
+        elastic = [kf[0] * q[2] + df[0] * qd[2], kf[1] * q[3] + df[1] * qd[3]]
+        if self.coupling == "hierarchical":
+            return _hierarchical_torque(M, c, (a0, a1), elastic, u, other), []
+        # exact: M~ qf'' = -(M_fr u + c_f + elastic), M~ = M_ff - M_fr A
+        t00, t01 = M[2][2] - M[2][0] * a0, M[2][3] - M[2][1] * a1
+        t10, t11 = M[3][2] - M[3][0] * a0, M[3][3] - M[3][1] * a1
+        r0 = -(M[2][0] * u[0] + M[2][1] * u[1] + c[2] + elastic[0])
+        r1 = -(M[3][0] * u[0] + M[3][1] * u[1] + c[3] + elastic[1])
+        det = t00 * t11 - t01 * t10
+        f0, f1 = (t11 * r0 - t01 * r1) / det, (t00 * r1 - t10 * r0) / det
+        v0, v1 = u[0] - a0 * f0, u[1] - a1 * f1
+        return [M[0][0] * v0 + M[0][1] * v1 + M[0][2] * f0 + M[0][3] * f1 + c[0],
+                M[1][0] * v0 + M[1][1] * v1 + M[1][2] * f0 + M[1][3] * f1 + c[1]], []
+
+    def _desired_floats(self, t: float) -> tuple[list[float], list[float], list[float], list[float]]:
+        """(y_d'', y_d', y_d, [q_rd1'', q_rd2'']) of ``desired(t)`` as floats, kept for the last t."""
+        last = self.__dict__.get("_last_desired_floats")
+        if last is not None and last[0] == t:
+            return last[1]
+        d = self.desired(t)
+        value = (d.ydd.tolist(), d.yd.tolist(), d.y.tolist(), d.qdd[:2].tolist())
+        object.__setattr__(self, "_last_desired_floats", (t, value))
+        return value
 
     def batched_torques(self, t: float, q: np.ndarray, qd: np.ndarray) -> np.ndarray:
         """tau of ``linearising_torque`` with the u of (27), (36) at a stack of states (m, 4) at one t,
@@ -246,9 +294,9 @@ class OutputRedefinition(ContinuousLaw):
         return np.zeros(0)
 
     def evaluate(self, t: float, q: np.ndarray, qd: np.ndarray, z: np.ndarray) -> ControlOutput:
-        """Motor torques (26), (35)."""
-        tau, _, _ = self._law(t, np.asarray(q, float), np.asarray(qd, float))
-        return ControlOutput(tau, np.zeros(0))
+        """Motor torques (26), (35) (``evaluate_floats``: the floats of the closed loop's float route)."""
+        u, _ = self.evaluate_floats(t, np.asarray(q, float).tolist(), np.asarray(qd, float).tolist(), [])
+        return ControlOutput(np.array(u), np.zeros(0))
 
     def signals(self, t: float, q: np.ndarray, qd: np.ndarray, z: np.ndarray) -> dict[str, float]:
         """Desired virtual/joint coordinates, joint errors, outputs, new inputs, m~_i, alpha_ci, and the

@@ -38,7 +38,10 @@ the motor torques on ``q_r``.
 
 from __future__ import annotations
 
+from collections.abc import Sequence
 from dataclasses import dataclass, field
+
+import math
 
 import numpy as np
 
@@ -52,6 +55,55 @@ _H = np.array([[1.0, 0.0], [0.0, 1.0], [0.0, 0.0], [0.0, 0.0]])
 def _rot(a: float) -> np.ndarray:
     c, s = np.cos(a), np.sin(a)
     return np.array([[c, -s], [s, c]])
+
+
+@dataclass(frozen=True)
+class _FloatTerms:
+    """The constants of the float route (``TwoFlexibleLink.inertia_floats``) as Python floats."""
+
+    L1: float  # [m] length of link 1
+    phi1: float  # phi_1(L_1)
+    dphi1: float  # phi_1'(L_1)
+    w1: tuple[float, float, float]  # W1[x, x], W1[x, phi], W1[phi, phi]
+    w2: tuple[float, ...]  # W2[1, 1], W2[1, x], W2[1, phi], W2[x, x], W2[x, phi], W2[phi, phi]
+    rot: tuple[tuple[float, ...], ...]  # the constant rotational part of M (4 x 4)
+    k: tuple[float, float]  # modal stiffnesses k_1, k_2
+    d: tuple[float, float]  # modal dampers D_33, D_44
+
+
+def _dot(x: Sequence[float], y: Sequence[float]) -> float:
+    return x[0] * y[0] + x[1] * y[1] + x[2] * y[2] + x[3] * y[3]
+
+
+def _solve_spd(M: Sequence[Sequence[float]], b: Sequence[float]) -> list[float]:
+    """x = M^-1 b for a symmetric positive definite M, by Cholesky on Python floats (4 x 4: no pivoting
+    needed, fewer operations than an LU)."""
+    n = len(b)
+    L = [[0.0] * n for _ in range(n)]
+    for j in range(n):
+        Lj = L[j]
+        d = M[j][j]
+        for k in range(j):
+            d -= Lj[k] * Lj[k]
+        Lj[j] = d = math.sqrt(d)
+        for i in range(j + 1, n):
+            Li = L[i]
+            v = M[i][j]
+            for k in range(j):
+                v -= Li[k] * Lj[k]
+            Li[j] = v / d
+    y = [0.0] * n
+    for i in range(n):
+        v = b[i]
+        for k in range(i):
+            v -= L[i][k] * y[k]
+        y[i] = v / L[i][i]
+    for i in range(n - 1, -1, -1):
+        v = y[i]
+        for k in range(i + 1, n):
+            v -= L[k][i] * y[k]
+        y[i] = v / L[i][i]
+    return y
 
 
 def _moments(m0: float, m1: float, p0: float, m2: float, p1: float, p2: float) -> np.ndarray:
@@ -80,6 +132,7 @@ class TwoFlexibleLink(MechanicalModel):
     _modes: tuple = field(default=(), init=False, repr=False, compare=False)
     _inertia: tuple = field(default=(), init=False, repr=False, compare=False)  # (G1, G2, Mrot), cached
     _terms: tuple = field(default=(), init=False, repr=False, compare=False)  # (beta, K, D), cached
+    _floats: _FloatTerms | None = field(default=None, init=False, repr=False, compare=False)
 
     output_names = ("x", "y")  # names of the entries of output(q)
 
@@ -115,6 +168,10 @@ class TwoFlexibleLink(MechanicalModel):
         K = np.diag([0.0, 0.0, mode1.stiffness, mode2.stiffness])
         D = np.diag([0.0, 0.0, *(2.0 * z * md.omega * md.modal_mass for z, md in zip(self.zeta, self.modes))])
         object.__setattr__(self, "_terms", (beta, K, D))
+        object.__setattr__(self, "_floats", _FloatTerms(
+            L1=self.L[0], phi1=mode1.phi_L, dphi1=mode1.dphi_L, w1=(W1[1, 1], W1[1, 2], W1[2, 2]),
+            w2=tuple(W2[i, j] for i, j in ((0, 0), (0, 1), (0, 2), (1, 1), (1, 2), (2, 2))),
+            rot=tuple(tuple(row) for row in Mrot.tolist()), k=(K[2, 2], K[3, 3]), d=(D[2, 2], D[3, 3])))
 
     # --- modal data ------------------------------------------------------------------------------
     @property
@@ -278,6 +335,97 @@ class TwoFlexibleLink(MechanicalModel):
         _, K, D = self._terms
         rhs = u @ _H.T - self.coriolis_forces(q, qd) - q @ K.T - qd @ D.T
         return np.linalg.solve(self.mass_matrices(q), rhs[..., None])[..., 0]
+
+    # --- the float route (ClosedLoop: one conversion of the state per evaluation) ---------------------
+    def inertia_floats(self, q: Sequence[float],
+                       qd: Sequence[float]) -> tuple[tuple[tuple[float, ...], ...], tuple[float, ...]]:
+        """(M(q), C(q, q') q') on Python floats at one state (``mass_matrix`` and ``coriolis_matrix(q, q')
+        @ q'`` to rounding, by another route; tested), kept for the last (q, q'): the law and the forward
+        dynamics of the float route ask at the same state.
+
+        From ``Z^T (W kron I_2) Z`` and the rows of Z (sym(x y^T) = x y^T + y x^T, e_i the unit vectors):
+
+        * link 1: ``M_1 = (W1_xx + W1_pp q_f1^2) e0 e0^T + W1_xp sym(e0 e2^T) + W1_pp e2 e2^T``;
+        * link 2, with a0, a1 the rows of A2 and g that of B2:
+          ``M_2 = n00 (a0 a0^T + a1 a1^T) + sym(h g^T) + sym(k e3^T) + gam g g^T + n22 e3 e3^T``,
+          ``h = n01 a1 - n02 q_f2 a0``, ``k = n02 a1 + n12 g``, ``gam = n11 + n22 q_f2^2`` (n = W2).
+
+        The Coriolis vector ``(C q')_i = (sum_k q'_k dM_k q')_i - 1/2 q'^T dM_i q'`` (the Christoffel symbols
+        contracted twice with q') from the derivatives of these terms (``d a0/d delta = a1``,
+        ``d a1/d delta = -a0`` plus q_f1's explicit part), each contracted with q' by dot products:
+        ``sym(x y^T) q' = x (y.q') + y (x.q')``.
+        """
+        key = (tuple(q), tuple(qd))
+        last = self.__dict__.get("_last_inertia_floats")
+        if last is not None and last[0] == key:
+            return last[1]
+        f = self._floats
+        assert f is not None
+        L1, phi1, dphi1 = f.L1, f.phi1, f.dphi1
+        x11, x1p, xpp = f.w1
+        n00, n01, n02, n11, n12, n22 = f.w2
+        qf1, qf2 = q[2], q[3]
+        delta = q[1] + dphi1 * qf1
+        c, s = math.cos(delta), math.sin(delta)
+        a0 = (-c * phi1 * qf1 + s * L1, 0.0, s * phi1, 0.0)
+        a1 = (s * phi1 * qf1 + c * L1, 0.0, c * phi1, 0.0)
+        g = (1.0, 1.0, dphi1, 0.0)
+        h = [n01 * a1[i] - n02 * qf2 * a0[i] for i in range(4)]
+        kv = [n02 * a1[i] + n12 * g[i] for i in range(4)]
+        gam = n11 + n22 * qf2 * qf2
+        rot = f.rot
+        M = [[0.0] * 4 for _ in range(4)]
+        for i in range(4):
+            for j in range(i, 4):
+                M[i][j] = M[j][i] = (rot[i][j] + n00 * (a0[i] * a0[j] + a1[i] * a1[j]) + h[i] * g[j]
+                                     + g[i] * h[j] + gam * g[i] * g[j])
+        for i in range(3):
+            M[i][3] = M[3][i] = M[i][3] + kv[i]
+        M[3][3] += 2.0 * kv[3] + n22
+        M[0][0] += x11 + xpp * qf1 * qf1
+        M[0][2] = M[2][0] = M[0][2] + x1p
+        M[2][2] += xpp
+        # derivatives: (d a0, d a1, d q_f2) of q_r2, q_f1, q_f2 (q_r1 does not enter M)
+        pa0, pa1, pg, qd0, qd3 = _dot(a0, qd), _dot(a1, qd), _dot(g, qd), qd[0], qd[3]
+        dM_qd = [[0.0] * 4]  # dM_k q' (k = 0: zero)
+        quad = [0.0]  # q'^T dM_k q'
+        for da0, da1, dqf2 in (
+                (a1, [-v for v in a0], 0.0),
+                ([dphi1 * a1[0] - c * phi1, 0.0, dphi1 * a1[2], 0.0],
+                 [-dphi1 * a0[0] + s * phi1, 0.0, -dphi1 * a0[2], 0.0], 0.0),
+                ((0.0, 0.0, 0.0, 0.0), (0.0, 0.0, 0.0, 0.0), 1.0)):
+            dh = [n01 * da1[i] - n02 * (dqf2 * a0[i] + qf2 * da0[i]) for i in range(4)]
+            dgam = 2.0 * n22 * qf2 * dqf2
+            pda0, pda1, pdh, pdk = _dot(da0, qd), _dot(da1, qd), _dot(dh, qd), n02 * _dot(da1, qd)
+            vec = [n00 * (da0[i] * pa0 + a0[i] * pda0 + da1[i] * pa1 + a1[i] * pda1) + dh[i] * pg + g[i] * pdh
+                   + n02 * da1[i] * qd3 + dgam * g[i] * pg for i in range(4)]
+            vec[3] += pdk
+            quad.append(2.0 * (n00 * (pda0 * pa0 + pda1 * pa1) + pdh * pg + pdk * qd3) + dgam * pg * pg)
+            dM_qd.append(vec)
+        # link 1's own term: d M_1 / d q_f1 = 2 W1_pp q_f1 e0 e0^T
+        dM_qd[2][0] += 2.0 * xpp * qf1 * qd0
+        quad[2] += 2.0 * xpp * qf1 * qd0 * qd0
+        cq = tuple(qd[1] * dM_qd[1][i] + qd[2] * dM_qd[2][i] + qd[3] * dM_qd[3][i] - 0.5 * quad[i]
+                   for i in range(4))
+        value = (tuple(tuple(row) for row in M), cq)
+        object.__setattr__(self, "_last_inertia_floats", (key, value))
+        return value
+
+    def accelerations_floats(self, q: list[float], qd: list[float], u: list[float]) -> list[float]:
+        """q'' = M^-1 (H u - C q' - K q - D q') on Python floats (``inertia_floats``, a Cholesky solve; the
+        closed loop's float route, ``MechanicalModel.accelerations`` to rounding)."""
+        M, cq = self.inertia_floats(q, qd)
+        f = self._floats
+        assert f is not None
+        (k1, k2), (d1, d2) = f.k, f.d
+        rhs = [u[0] - cq[0], u[1] - cq[1], -cq[2] - (k1 * q[2] + d1 * qd[2]), -cq[3] - (k2 * q[3] + d2 * qd[3])]
+        return _solve_spd(M, rhs)
+
+    def accelerations(self, q: np.ndarray, qd: np.ndarray, u: np.ndarray) -> np.ndarray:
+        """Forward dynamics q'' (``accelerations_floats``: the floats of the closed loop's float route)."""
+        return np.array(self.accelerations_floats(np.asarray(q, dtype=float).tolist(),
+                                                  np.asarray(qd, dtype=float).tolist(),
+                                                  np.asarray(u, dtype=float).tolist()))
 
     def stiffness_matrix(self) -> np.ndarray:
         """K = diag(0, 0, k_1, k_2) [N m / unit q_f^2]."""

@@ -158,3 +158,23 @@ def test_loop_jacobian_is_the_derivative_of_the_closed_loop(controller: OutputRe
     h = 1e-6 * np.maximum(np.abs(x), 1.0)
     fd = np.stack([(f(x + hk * e) - f(x - hk * e)) / (2 * hk) for hk, e in zip(h, np.eye(8))], axis=1)
     assert_allclose(J, fd, rtol=1e-5, atol=1e-6 * np.max(np.abs(fd)))
+
+
+@pytest.mark.parametrize("coupling", ["hierarchical", "exact"])
+@pytest.mark.parametrize("EI", [10.0, 1.0e4])
+def test_float_law_equals_the_array_law_to_rounding(controller: OutputRedefinition, coupling: str,
+                                                    EI: float) -> None:
+    """evaluate (``evaluate_floats``: M, C q' of ``inertia_floats``, Cramer's rule for the exact law) is
+    ``_law``'s torque (``linearising_torque`` on the array terms, numpy's solve) at random states."""
+    model = TwoFlexibleLink(EI=EI)
+    law = dataclasses.replace(controller, model=model, coupling=coupling)
+    rng = np.random.default_rng(31)
+    for k in range(40):
+        t = 0.05 * k
+        q0, qd0 = law.desired_state(t)
+        q = q0 + rng.normal(scale=[0.05, 0.05, 1e-3, 1e-3])
+        qd = qd0 + rng.normal(scale=[0.2, 0.2, 1e-2, 1e-2])
+        tau_ref, _, _ = law._law(t, q, qd)
+        tau = law.evaluate(t, q, qd, np.zeros(0)).u
+        assert_allclose(tau, tau_ref, rtol=1e-12, atol=1e-13 * np.abs(tau_ref).max())
+        assert tau.tolist() == law.evaluate_floats(t, q.tolist(), qd.tolist(), [])[0]

@@ -9,6 +9,7 @@ import pytest
 from numpy.testing import assert_allclose
 from scipy.integrate import solve_ivp
 
+from repro.models.base import MechanicalModel
 from repro.models.beam_modes import gauss_rule
 from repro.models.two_flexible_link import TwoFlexibleLink
 
@@ -324,3 +325,36 @@ def test_batched_terms_equal_the_single_state_ones(model: TwoFlexibleLink) -> No
     for k in range(N_SAMPLES):
         assert_allclose(M[k], model.mass_matrix(q[k]), rtol=1e-13, atol=1e-15)
         assert_allclose(c[k], model.coriolis_matrix(q[k], qd[k]) @ qd[k], rtol=1e-12, atol=1e-14)
+
+
+@pytest.mark.parametrize("EI", [10.0, 1.0e4])
+def test_float_route_terms_equal_the_array_ones_to_rounding(EI: float) -> None:
+    """``inertia_floats`` (M and C q' from the rank-one terms of Z^T G Z and their derivatives) against
+    ``mass_matrix`` and the Christoffel ``coriolis_matrix(q, q') @ q'`` (the product rule on Z), and the
+    Cholesky forward dynamics against ``MechanicalModel.accelerations`` (numpy's solve), at random states
+    with a motor-2 mass (every entry of W2 in play)."""
+    model = TwoFlexibleLink(EI=EI, m_h2=0.3)
+    rng = np.random.default_rng(21)
+    for _ in range(100):
+        q, qd = random_state(rng)
+        u = rng.uniform(-2.0, 2.0, 2)
+        M, cq = model.inertia_floats(q.tolist(), qd.tolist())
+        M_ref = model.mass_matrix(q)
+        assert_allclose(np.array(M), M_ref, rtol=1e-12, atol=1e-14 * np.abs(M_ref).max())
+        c_ref = model.coriolis_matrix(q, qd) @ qd
+        assert_allclose(np.array(cq), c_ref, rtol=1e-12, atol=1e-13 * np.abs(c_ref).max())
+        qdd_ref = MechanicalModel.accelerations(model, q, qd, u)
+        assert_allclose(model.accelerations(q, qd, u), qdd_ref, rtol=1e-12, atol=1e-13 * np.abs(qdd_ref).max())
+        assert model.accelerations(q, qd, u).tolist() == model.accelerations_floats(q.tolist(), qd.tolist(),
+                                                                                    u.tolist())
+
+
+def test_float_route_terms_are_kept_for_the_last_state_only(model: TwoFlexibleLink) -> None:
+    """A second state gives its own terms (the kept value is for the last (q, q') only)."""
+    q, qd = [0.1, 0.4, 0.01, -0.02], [0.3, -0.2, 0.1, 0.05]
+    first = model.inertia_floats(q, qd)
+    assert model.inertia_floats(q, qd) is first
+    other = model.inertia_floats(q, [0.3, -0.2, 0.1, 0.06])
+    assert other[1] != first[1]
+    assert_allclose(np.array(other[1]), model.coriolis_matrix(np.array(q), np.array([0.3, -0.2, 0.1, 0.06]))
+                    @ np.array([0.3, -0.2, 0.1, 0.06]), rtol=1e-12)
