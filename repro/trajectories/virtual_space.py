@@ -19,6 +19,7 @@ workspace trajectory and interpolates ``q_fd`` with a periodic cubic spline (whi
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass, field
 from functools import lru_cache
 from typing import Any
@@ -63,12 +64,21 @@ def jacobian_dot_times(Q: np.ndarray, Qd: np.ndarray, L1: float, L2: float) -> n
 
 def virtual_motion(pos: np.ndarray, vel: np.ndarray, acc: np.ndarray, L1: float, L2: float,
                    elbow: int = 1) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-    """(Q, Q', Q'') of the workspace motion (pos, vel, acc), eqs. (16)-(17)."""
+    """(Q, Q', Q'') of the workspace motion (pos, vel, acc), eqs. (16)-(17): ``J Q' = p'`` and
+    ``J Q'' = p'' - J' Q'`` with the ``jacobian`` and ``jacobian_dot_times`` entries, solved by Cramer's
+    rule on Python floats (``det J = L1 L2 sin Q_2``, away from zero on a reachable path off the
+    boundary; numpy's 2 x 2 solve to rounding, tested: a closed loop asks for it at every new t)."""
     Q = inverse_kinematics(pos, L1, L2, elbow)
-    J = jacobian(Q, L1, L2)
-    Qd = np.linalg.solve(J, vel)
-    Qdd = np.linalg.solve(J, acc - jacobian_dot_times(Q, Qd, L1, L2))
-    return Q, Qd, Qdd
+    a, b = float(Q[0]), float(Q[0] + Q[1])
+    ca, sa, cb, sb = math.cos(a), math.sin(a), math.cos(b), math.sin(b)
+    j00, j01, j10, j11 = -L1 * sa - L2 * sb, -L2 * sb, L1 * ca + L2 * cb, L2 * cb
+    det = j00 * j11 - j01 * j10
+    vx, vy = float(vel[0]), float(vel[1])
+    qd0, qd1 = (j11 * vx - j01 * vy) / det, (j00 * vy - j10 * vx) / det
+    wa, wb = qd0, qd0 + qd1
+    bx = float(acc[0]) - (-L1 * ca * wa**2 - L2 * cb * wb**2)
+    by = float(acc[1]) - (-L1 * sa * wa**2 - L2 * sb * wb**2)
+    return Q, np.array([qd0, qd1]), np.array([(j11 * bx - j01 * by) / det, (j00 * by - j10 * bx) / det])
 
 
 def joint_coordinates(model: Any, Q: np.ndarray, q_f: np.ndarray) -> np.ndarray:

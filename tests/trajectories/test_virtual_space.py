@@ -9,8 +9,8 @@ from numpy.testing import assert_allclose
 from repro.models.two_flexible_link import TwoFlexibleLink
 from repro.trajectories.triangle import Triangle
 from repro.trajectories.virtual_space import (QuasiStaticReference, forward_kinematics, inverse_kinematics,
-                                              jacobian, quasi_static_residual, solve_quasi_static,
-                                              virtual_motion)
+                                              jacobian, jacobian_dot_times, quasi_static_residual,
+                                              solve_quasi_static, virtual_motion)
 
 L1 = L2 = 0.5
 
@@ -99,3 +99,18 @@ def test_needs_a_periodic_trajectory(model: TwoFlexibleLink) -> None:
         QuasiStaticReference(model, NoPeriod())
     with pytest.raises(ValueError, match="dt_reference"):
         QuasiStaticReference(model, Triangle(), dt=0.0)
+
+
+def test_virtual_motion_is_the_solve_of_eq_17_to_rounding() -> None:
+    """Cramer's rule on floats against numpy's solve of ``J Q' = p'``, ``J Q'' = p'' - J' Q'`` around the
+    triangle, both elbows."""
+    tr = Triangle()
+    for elbow in (1, -1):
+        for t in np.linspace(0.0, tr.period, 97):
+            pos, vel, acc = tr(t)
+            Q, Qd, Qdd = virtual_motion(pos, vel, acc, L1, L2, elbow)
+            J = jacobian(Q, L1, L2)
+            Qd_ref = np.linalg.solve(J, vel)
+            Qdd_ref = np.linalg.solve(J, acc - jacobian_dot_times(Q, Qd_ref, L1, L2))
+            assert_allclose(Qd, Qd_ref, rtol=1e-12, atol=1e-13 * max(np.abs(Qd_ref).max(), 1.0))
+            assert_allclose(Qdd, Qdd_ref, rtol=1e-12, atol=1e-13 * max(np.abs(Qdd_ref).max(), 1.0))
