@@ -71,10 +71,6 @@ class _FloatTerms:
     d: tuple[float, float]  # modal dampers D_33, D_44
 
 
-def _dot(x: Sequence[float], y: Sequence[float]) -> float:
-    return x[0] * y[0] + x[1] * y[1] + x[2] * y[2] + x[3] * y[3]
-
-
 def _solve_spd(M: Sequence[Sequence[float]], b: Sequence[float]) -> list[float]:
     """x = M^-1 b for a symmetric positive definite M, by Cholesky on Python floats (4 x 4: no pivoting
     needed, fewer operations than an LU)."""
@@ -361,53 +357,52 @@ class TwoFlexibleLink(MechanicalModel):
             return last[1]
         f = self._floats
         assert f is not None
-        L1, phi1, dphi1 = f.L1, f.phi1, f.dphi1
+        L1, phi1, dp = f.L1, f.phi1, f.dphi1
         x11, x1p, xpp = f.w1
         n00, n01, n02, n11, n12, n22 = f.w2
         qf1, qf2 = q[2], q[3]
-        delta = q[1] + dphi1 * qf1
+        delta = q[1] + dp * qf1
         c, s = math.cos(delta), math.sin(delta)
-        a0 = (-c * phi1 * qf1 + s * L1, 0.0, s * phi1, 0.0)
-        a1 = (s * phi1 * qf1 + c * L1, 0.0, c * phi1, 0.0)
-        g = (1.0, 1.0, dphi1, 0.0)
-        h = [n01 * a1[i] - n02 * qf2 * a0[i] for i in range(4)]
-        kv = [n02 * a1[i] + n12 * g[i] for i in range(4)]
+        # the nonzero entries (0 and 2) of a0, a1, h; g = (1, 1, dp, 0)
+        A0, A2 = -c * phi1 * qf1 + s * L1, s * phi1
+        B0, B2 = s * phi1 * qf1 + c * L1, c * phi1
+        H0, H2 = n01 * B0 - n02 * qf2 * A0, n01 * B2 - n02 * qf2 * A2
         gam = n11 + n22 * qf2 * qf2
-        rot = f.rot
-        M = [[0.0] * 4 for _ in range(4)]
-        for i in range(4):
-            for j in range(i, 4):
-                M[i][j] = M[j][i] = (rot[i][j] + n00 * (a0[i] * a0[j] + a1[i] * a1[j]) + h[i] * g[j]
-                                     + g[i] * h[j] + gam * g[i] * g[j])
-        for i in range(3):
-            M[i][3] = M[3][i] = M[i][3] + kv[i]
-        M[3][3] += 2.0 * kv[3] + n22
-        M[0][0] += x11 + xpp * qf1 * qf1
-        M[0][2] = M[2][0] = M[0][2] + x1p
-        M[2][2] += xpp
-        # derivatives: (d a0, d a1, d q_f2) of q_r2, q_f1, q_f2 (q_r1 does not enter M)
-        pa0, pa1, pg, qd0, qd3 = _dot(a0, qd), _dot(a1, qd), _dot(g, qd), qd[0], qd[3]
-        dM_qd = [[0.0] * 4]  # dM_k q' (k = 0: zero)
-        quad = [0.0]  # q'^T dM_k q'
-        for da0, da1, dqf2 in (
-                (a1, [-v for v in a0], 0.0),
-                ([dphi1 * a1[0] - c * phi1, 0.0, dphi1 * a1[2], 0.0],
-                 [-dphi1 * a0[0] + s * phi1, 0.0, -dphi1 * a0[2], 0.0], 0.0),
-                ((0.0, 0.0, 0.0, 0.0), (0.0, 0.0, 0.0, 0.0), 1.0)):
-            dh = [n01 * da1[i] - n02 * (dqf2 * a0[i] + qf2 * da0[i]) for i in range(4)]
-            dgam = 2.0 * n22 * qf2 * dqf2
-            pda0, pda1, pdh, pdk = _dot(da0, qd), _dot(da1, qd), _dot(dh, qd), n02 * _dot(da1, qd)
-            vec = [n00 * (da0[i] * pa0 + a0[i] * pda0 + da1[i] * pa1 + a1[i] * pda1) + dh[i] * pg + g[i] * pdh
-                   + n02 * da1[i] * qd3 + dgam * g[i] * pg for i in range(4)]
-            vec[3] += pdk
-            quad.append(2.0 * (n00 * (pda0 * pa0 + pda1 * pa1) + pdh * pg + pdk * qd3) + dgam * pg * pg)
-            dM_qd.append(vec)
+        (r00, r01, r02, r03), (_, r11, r12, r13), (_, _, r22, r23), (_, _, _, r33) = f.rot
+        M02 = r02 + n00 * (A0 * A2 + B0 * B2) + H0 * dp + H2 + gam * dp + x1p
+        M03, M12, M23 = r03 + n02 * B0 + n12, r12 + H2 + gam * dp, r23 + n02 * B2 + n12 * dp
+        M01, M13 = r01 + H0 + gam, r13 + n12
+        M = ((r00 + n00 * (A0 * A0 + B0 * B0) + 2.0 * H0 + gam + x11 + xpp * qf1 * qf1, M01, M02, M03),
+             (M01, r11 + gam, M12, M13),
+             (M02, M12, r22 + n00 * (A2 * A2 + B2 * B2) + 2.0 * H2 * dp + gam * dp * dp + xpp, M23),
+             (M03, M13, M23, r33 + n22))
+        qd0, qd1, qd2, qd3 = qd
+        pa0, pa1, pg = A0 * qd0 + A2 * qd2, B0 * qd0 + B2 * qd2, qd0 + qd1 + dp * qd2
+
+        def part(D0: float, D2: float, E0: float, E2: float, dq: float) -> tuple[float, ...]:
+            """(dM_k q', q'^T dM_k q') of link 2 for d a0 = (D0, 0, D2, 0), d a1 = (E0, 0, E2, 0), d q_f2."""
+            dH0, dH2 = n01 * E0 - n02 * (dq * A0 + qf2 * D0), n01 * E2 - n02 * (dq * A2 + qf2 * D2)
+            dgam = 2.0 * n22 * qf2 * dq
+            pda0, pda1, pdh = D0 * qd0 + D2 * qd2, E0 * qd0 + E2 * qd2, dH0 * qd0 + dH2 * qd2
+            pdk = n02 * pda1
+            return (n00 * (D0 * pa0 + A0 * pda0 + E0 * pa1 + B0 * pda1) + dH0 * pg + pdh + n02 * E0 * qd3
+                    + dgam * pg,
+                    pdh + dgam * pg,
+                    n00 * (D2 * pa0 + A2 * pda0 + E2 * pa1 + B2 * pda1) + dH2 * pg + dp * pdh + n02 * E2 * qd3
+                    + dgam * dp * pg,
+                    pdk,
+                    2.0 * (n00 * (pda0 * pa0 + pda1 * pa1) + pdh * pg + pdk * qd3) + dgam * pg * pg)
+
+        d1 = part(B0, B2, -A0, -A2, 0.0)  # q_r2: d a0 / d delta = a1, d a1 / d delta = -a0
+        d2 = part(dp * B0 - c * phi1, dp * B2, -dp * A0 + s * phi1, -dp * A2, 0.0)  # q_f1 (delta and explicit)
+        d3 = part(0.0, 0.0, 0.0, 0.0, 1.0)  # q_f2
         # link 1's own term: d M_1 / d q_f1 = 2 W1_pp q_f1 e0 e0^T
-        dM_qd[2][0] += 2.0 * xpp * qf1 * qd0
-        quad[2] += 2.0 * xpp * qf1 * qd0 * qd0
-        cq = tuple(qd[1] * dM_qd[1][i] + qd[2] * dM_qd[2][i] + qd[3] * dM_qd[3][i] - 0.5 * quad[i]
-                   for i in range(4))
-        value = (tuple(tuple(row) for row in M), cq)
+        e1 = 2.0 * xpp * qf1 * qd0
+        cq = (qd1 * d1[0] + qd2 * (d2[0] + e1) + qd3 * d3[0],
+              qd1 * d1[1] + qd2 * d2[1] + qd3 * d3[1] - 0.5 * d1[4],
+              qd1 * d1[2] + qd2 * d2[2] + qd3 * d3[2] - 0.5 * (d2[4] + e1 * qd0),
+              qd1 * d1[3] + qd2 * d2[3] + qd3 * d3[3] - 0.5 * d3[4])
+        value = (M, cq)
         object.__setattr__(self, "_last_inertia_floats", (key, value))
         return value
 
