@@ -269,18 +269,10 @@ class OutputRedefinition(ContinuousLaw):
             qf_dd = -np.linalg.solve(Mt, rhs[..., None])[..., 0]
             return (np.einsum("mij,mj->mi", M[:, :2, :2], u - a * qf_dd)
                     + np.einsum("mij,mj->mi", M[:, :2, 2:], qf_dd) + c[:, :2])
-        m1, m2 = M[:, 2, 2] - a[0] * M[:, 2, 0], M[:, 3, 3] - a[1] * M[:, 3, 1]
-        if min(np.min(np.abs(m1)), np.min(np.abs(m2))) < 1e-12:
-            raise ZeroDivisionError("alpha makes M33 - a1 M31 or M44 - a2 M42 vanish (the singular weights "
-                                    "of eqs. 25, 34)")
-        g1 = (M[:, 0, 2] - a[0] * M[:, 0, 0]) / m1
-        g2 = (M[:, 1, 3] - a[1] * M[:, 1, 1]) / m2
-        qdd_other = d.qdd[:2]
-        tau1 = ((M[:, 0, 0] - g1 * M[:, 2, 0]) * u[:, 0] + (M[:, 0, 1] - g1 * M[:, 2, 1]) * qdd_other[1]
-                + c[:, 0] - g1 * c[:, 2] - g1 * elastic[:, 0])
-        tau2 = ((M[:, 1, 0] - g2 * M[:, 3, 0]) * qdd_other[0] + (M[:, 1, 1] - g2 * M[:, 3, 1]) * u[:, 1]
-                + c[:, 1] - g2 * c[:, 3] - g2 * elastic[:, 1])
-        return np.stack([tau1, tau2], axis=1)
+        # (26), (35) state by state on Python floats (the operations of the stacked columns, fewer calls)
+        a_f, other = a.tolist(), d.qdd[:2].tolist()
+        return np.array([_hierarchical_torque(Mk, ck, a_f, ek, uk, other)
+                         for Mk, ck, ek, uk in zip(M.tolist(), c.tolist(), elastic.tolist(), u.tolist())])
 
     def _law(self, t: float, q: np.ndarray, qd: np.ndarray) -> tuple[np.ndarray, np.ndarray, DesiredOutputs]:
         d = self.desired(t)
