@@ -41,7 +41,7 @@ import numpy as np
 
 from repro.controllers.base import ContinuousLaw, ControlOutput
 from repro.controllers.known_robot import positive
-from repro.trajectories.virtual_space import QuasiStaticReference, quasi_static_reference
+from repro.trajectories.virtual_space import QuasiStaticReference, ReferencePoint, quasi_static_reference
 
 _COUPLINGS = ("hierarchical", "exact")
 _RATES = ("paper", "consistent")
@@ -170,8 +170,7 @@ class OutputRedefinition(ContinuousLaw):
         return self._ref
 
     def desired(self, t: float) -> DesiredOutputs:
-        """Desired joint motion and outputs at t (eq. 18 and the ``rates`` option), kept for the last t (an
-        implicit solver's finite-difference Jacobian asks for the same t at every column)."""
+        """Desired joint motion and outputs at t (eq. 18 and the ``rates`` option), kept for the last t."""
         last = self.__dict__.get("_last_desired")
         if last is not None and last[0] == t:
             return last[1]
@@ -179,9 +178,19 @@ class OutputRedefinition(ContinuousLaw):
         object.__setattr__(self, "_last_desired", (t, d))
         return d
 
+    def _reference_point(self, t: float) -> ReferencePoint:
+        """The quasi-static reference at t (its rates only for ``rates: consistent``), kept for the last t
+        (``desired`` and ``_desired_floats`` read it)."""
+        last = self.__dict__.get("_last_reference")
+        if last is not None and last[0] == t:
+            return last[1]
+        r = self._ref(t, rates=self.rates != "paper")
+        object.__setattr__(self, "_last_reference", (t, r))
+        return r
+
     def _desired(self, t: float) -> DesiredOutputs:
         paper = self.rates == "paper"
-        r = self._ref(t, rates=not paper)
+        r = self._reference_point(t)
         beta, a = self.model.beta, self.weights
         if paper:
             q_fd, q_fdd = np.zeros(2), np.zeros(2)
@@ -243,12 +252,22 @@ class OutputRedefinition(ContinuousLaw):
                 M[1][0] * v0 + M[1][1] * v1 + M[1][2] * f0 + M[1][3] * f1 + c[1]], []
 
     def _desired_floats(self, t: float) -> tuple[list[float], list[float], list[float], list[float]]:
-        """(y_d'', y_d', y_d, [q_rd1'', q_rd2'']) of ``desired(t)`` as floats, kept for the last t."""
+        """(y_d'', y_d', y_d, [q_rd1'', q_rd2'']) of ``desired(t)`` as floats, kept for the last t: with
+        ``rates: paper`` from the reference point by ``_desired``'s operations on its floats (q_fd' = q_fd''
+        = 0; the same floats, tested) without building ``DesiredOutputs``, a closed loop's law and stacked
+        law asking at every new t."""
         last = self.__dict__.get("_last_desired_floats")
         if last is not None and last[0] == t:
             return last[1]
-        d = self.desired(t)
-        value = (d.ydd.tolist(), d.yd.tolist(), d.y.tolist(), d.qdd[:2].tolist())
+        if self.rates == "paper":
+            r = self._reference_point(t)
+            (a0, a1), Qd, Qdd = self._float_terms[0], r.Qd.tolist(), r.Qdd.tolist()
+            (qr0, qr1), (qf0, qf1) = r.q_r.tolist(), r.q_f.tolist()
+            value = ([Qdd[0] + a0 * 0.0, Qdd[1] + a1 * 0.0], [Qd[0] + a0 * 0.0, Qd[1] + a1 * 0.0],
+                     [qr0 + a0 * qf0, qr1 + a1 * qf1], Qdd)
+        else:
+            d = self.desired(t)
+            value = (d.ydd.tolist(), d.yd.tolist(), d.y.tolist(), d.qdd[:2].tolist())
         object.__setattr__(self, "_last_desired_floats", (t, value))
         return value
 
@@ -256,10 +275,10 @@ class OutputRedefinition(ContinuousLaw):
         """tau of ``linearising_torque`` with the u of (27), (36) at a stack of states (m, 4) at one t,
         (m, 2) (``evaluate`` to rounding: the model terms are taken on stacks)."""
         q, qd = np.asarray(q, dtype=float), np.asarray(qd, dtype=float)
-        d = self.desired(t)
+        ydd_d, yd_d, y_d, other = self._desired_floats(t)
         a = self.weights
         y, yd = q[:, :2] + a * q[:, 2:], qd[:, :2] + a * qd[:, 2:]
-        u = d.ydd + self._kd * (d.yd - yd) + self._kp * (d.y - y)
+        u = np.array(ydd_d) + self._kd * (np.array(yd_d) - yd) + self._kp * (np.array(y_d) - y)
         M = self.model.mass_matrices(q)
         c = self.model.coriolis_forces(q, qd)
         elastic = self._terms[1] * q[:, 2:] + self._terms[2] * qd[:, 2:]
@@ -270,7 +289,7 @@ class OutputRedefinition(ContinuousLaw):
             return (np.einsum("mij,mj->mi", M[:, :2, :2], u - a * qf_dd)
                     + np.einsum("mij,mj->mi", M[:, :2, 2:], qf_dd) + c[:, :2])
         # (26), (35) state by state on Python floats (the operations of the stacked columns, fewer calls)
-        a_f, other = a.tolist(), d.qdd[:2].tolist()
+        a_f = a.tolist()
         return np.array([_hierarchical_torque(Mk, ck, a_f, ek, uk, other)
                          for Mk, ck, ek, uk in zip(M.tolist(), c.tolist(), elastic.tolist(), u.tolist())])
 

@@ -178,3 +178,15 @@ def test_float_law_equals_the_array_law_to_rounding(controller: OutputRedefiniti
         tau = law.evaluate(t, q, qd, np.zeros(0)).u
         assert_allclose(tau, tau_ref, rtol=1e-12, atol=1e-13 * np.abs(tau_ref).max())
         assert tau.tolist() == law.evaluate_floats(t, q.tolist(), qd.tolist(), [])[0]
+
+
+@pytest.mark.parametrize("rates", ["paper", "consistent"])
+def test_desired_floats_are_the_desired_outputs_floats(controller: OutputRedefinition, rates: str) -> None:
+    """The float route's (y_d'', y_d', y_d, q_rd'') are ``desired(t)``'s entries to the bit (with the paper's
+    rates computed from the reference point without ``DesiredOutputs``)."""
+    law = dataclasses.replace(controller, rates=rates)
+    fresh = dataclasses.replace(controller, rates=rates)
+    for t in np.linspace(0.0, 9.0, 61):
+        ydd, yd, y, other = law._desired_floats(float(t))
+        d = fresh.desired(float(t))
+        assert (ydd, yd, y, other) == (d.ydd.tolist(), d.yd.tolist(), d.y.tolist(), d.qdd[:2].tolist())
