@@ -114,3 +114,13 @@ def test_virtual_motion_is_the_solve_of_eq_17_to_rounding() -> None:
             Qdd_ref = np.linalg.solve(J, acc - jacobian_dot_times(Q, Qd_ref, L1, L2))
             assert_allclose(Qd, Qd_ref, rtol=1e-12, atol=1e-13 * max(np.abs(Qd_ref).max(), 1.0))
             assert_allclose(Qdd, Qdd_ref, rtol=1e-12, atol=1e-13 * max(np.abs(Qdd_ref).max(), 1.0))
+
+
+def test_spline_on_floats_is_scipys_to_the_bit(reference: QuasiStaticReference) -> None:
+    """``_q_f`` gives the CubicSpline's floats at random times of [0, period) (those of ``t % period``), at the
+    breakpoints and next to both ends."""
+    rng = np.random.default_rng(5)
+    period = reference.period
+    times = np.concatenate([rng.uniform(0.0, period, 2000), reference.t_grid[:-1], [np.nextafter(period, 0.0)]])
+    for tm in times.tolist():
+        assert reference._q_f(tm).tolist() == reference._spline(tm).tolist(), tm
