@@ -279,8 +279,7 @@ class OutputRedefinition(ContinuousLaw):
         a = self.weights
         y, yd = q[:, :2] + a * q[:, 2:], qd[:, :2] + a * qd[:, 2:]
         u = np.array(ydd_d) + self._kd * (np.array(yd_d) - yd) + self._kp * (np.array(y_d) - y)
-        M = self.model.mass_matrices(q)
-        c = self.model.coriolis_forces(q, qd)
+        M, c = self.model.inertia_stack(q, qd)
         elastic = self._terms[1] * q[:, 2:] + self._terms[2] * qd[:, 2:]
         if self.coupling == "exact":
             Mt = M[:, 2:, 2:] - M[:, 2:, :2] * a[None, None, :]

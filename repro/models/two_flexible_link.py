@@ -102,6 +102,88 @@ def _solve_spd(M: Sequence[Sequence[float]], b: Sequence[float]) -> list[float]:
     return y
 
 
+@dataclass(frozen=True)
+class _StackTerms:
+    """M(q) and dM/dq_k as constant matrices times monomials ``c^a s^b q_f1^i q_f2^j`` of
+    (c, s) = (cos, sin)(delta) and the modal coordinates (``TwoFlexibleLink.inertia_stack``)."""
+
+    dphi1: float  # phi_1'(L_1): delta = q_r2 + phi_1'(L_1) q_f1
+    trig: np.ndarray  # (K,) index into [1, c, s] of each monomial
+    p1: np.ndarray  # (K,) power of q_f1
+    p2: np.ndarray  # (K,) power of q_f2
+    mass: np.ndarray  # (K, 16): M = sum_p monomial_p mass[p]
+    derivatives: np.ndarray  # (K, 64): dM/dq_k [i, j] = sum_p monomial_p derivatives[p, 16 k + 4 i + j]
+
+
+def _stack_terms(f: _FloatTerms) -> _StackTerms:
+    """The monomial coefficients of M from ``inertia_floats``'s entries with ``c^2 + s^2 = 1`` (the A-rows of
+    link 2 are a rotation of fixed vectors: their inner products do not depend on delta), and of dM/dq_k by
+    differentiating each monomial: ``d/d q_r2 = d/d delta``, ``d/d q_f1 = phi_1'(L_1) d/d delta + the
+    explicit q_f1``, ``d/d q_f2`` explicit (exponents (a, b, i, j) of ``c^a s^b q_f1^i q_f2^j``)."""
+    L1, phi1, dp = f.L1, f.phi1, f.dphi1
+    x11, x1p, xpp = f.w1
+    n00, n01, n02, n11, n12, n22 = f.w2
+    r = f.rot
+    one, qf1sq, qf2sq, c, sqf1, cqf1qf2, sqf2 = ((0, 0, 0, 0), (0, 0, 2, 0), (0, 0, 0, 2), (1, 0, 0, 0),
+                                                (0, 1, 1, 0), (1, 0, 1, 1), (0, 1, 0, 1))
+    H0 = {sqf1: n01 * phi1, c: n01 * L1, cqf1qf2: n02 * phi1, sqf2: -n02 * L1}
+    H2 = {c: n01 * phi1, sqf2: -n02 * phi1}
+
+    def entry(constant: float, *parts: tuple[float, dict]) -> dict:
+        terms = {one: constant}
+        for scale, poly in parts:
+            for mono, v in poly.items():
+                terms[mono] = terms.get(mono, 0.0) + scale * v
+        return terms
+
+    upper = {
+        (0, 0): entry(r[0][0] + n00 * L1 * L1 + n11 + x11, (n00 * phi1 * phi1 + xpp, {qf1sq: 1.0}),
+                      (n22, {qf2sq: 1.0}), (2.0, H0)),
+        (0, 1): entry(r[0][1] + n11, (n22, {qf2sq: 1.0}), (1.0, H0)),
+        (0, 2): entry(r[0][2] + n00 * phi1 * L1 + n11 * dp + x1p, (n22 * dp, {qf2sq: 1.0}), (dp, H0), (1.0, H2)),
+        (0, 3): entry(r[0][3] + n12, (n02 * phi1, {sqf1: 1.0}), (n02 * L1, {c: 1.0})),
+        (1, 1): entry(r[1][1] + n11, (n22, {qf2sq: 1.0})),
+        (1, 2): entry(r[1][2] + n11 * dp, (n22 * dp, {qf2sq: 1.0}), (1.0, H2)),
+        (1, 3): entry(r[1][3] + n12),
+        (2, 2): entry(r[2][2] + n00 * phi1 * phi1 + n11 * dp * dp + xpp, (n22 * dp * dp, {qf2sq: 1.0}),
+                      (2.0 * dp, H2)),
+        (2, 3): entry(r[2][3] + n12 * dp, (n02 * phi1, {c: 1.0})),
+        (3, 3): entry(r[3][3] + n22),
+    }
+
+    def d_delta(mono: tuple[int, int, int, int]) -> dict:
+        a, b, i, j = mono
+        return {(0, 1, i, j): -1.0} if a else {(1, 0, i, j): 1.0} if b else {}
+
+    def derivative(mono: tuple[int, int, int, int], k: int) -> dict:
+        a, b, i, j = mono
+        if k == 1:
+            return d_delta(mono)
+        if k == 2:
+            out = {m: dp * v for m, v in d_delta(mono).items()}
+            if i:
+                out[(a, b, i - 1, j)] = out.get((a, b, i - 1, j), 0.0) + i
+            return out
+        if k == 3 and j:
+            return {(a, b, i, j - 1): float(j)}
+        return {}
+
+    mass: dict = {}
+    derivs: dict = {}
+    for (i, j), terms in upper.items():
+        for mono, v in terms.items():
+            for ii, jj in {(i, j), (j, i)}:
+                mass.setdefault(mono, np.zeros(16))[4 * ii + jj] += v
+                for k in range(4):
+                    for dmono, dv in derivative(mono, k).items():
+                        derivs.setdefault(dmono, np.zeros(64))[16 * k + 4 * ii + jj] += dv * v
+    basis = sorted(set(mass) | set(derivs))
+    return _StackTerms(dphi1=dp, trig=np.array([1 if a else 2 if b else 0 for a, b, _, _ in basis]),
+                       p1=np.array([mono[2] for mono in basis]), p2=np.array([mono[3] for mono in basis]),
+                       mass=np.array([mass.get(mono, np.zeros(16)) for mono in basis]),
+                       derivatives=np.array([derivs.get(mono, np.zeros(64)) for mono in basis]))
+
+
 def _moments(m0: float, m1: float, p0: float, m2: float, p1: float, p2: float) -> np.ndarray:
     """W = int [1, x, phi]^T [1, x, phi] dm."""
     return np.array([[m0, m1, p0], [m1, m2, p1], [p0, p1, p2]])
@@ -129,6 +211,7 @@ class TwoFlexibleLink(MechanicalModel):
     _inertia: tuple = field(default=(), init=False, repr=False, compare=False)  # (G1, G2, Mrot), cached
     _terms: tuple = field(default=(), init=False, repr=False, compare=False)  # (beta, K, D), cached
     _floats: _FloatTerms | None = field(default=None, init=False, repr=False, compare=False)
+    _stack: _StackTerms | None = field(default=None, init=False, repr=False, compare=False)
 
     output_names = ("x", "y")  # names of the entries of output(q)
 
@@ -168,6 +251,7 @@ class TwoFlexibleLink(MechanicalModel):
             L1=self.L[0], phi1=mode1.phi_L, dphi1=mode1.dphi_L, w1=(W1[1, 1], W1[1, 2], W1[2, 2]),
             w2=tuple(W2[i, j] for i, j in ((0, 0), (0, 1), (0, 2), (1, 1), (1, 2), (2, 2))),
             rot=tuple(tuple(row) for row in Mrot.tolist()), k=(K[2, 2], K[3, 3]), d=(D[2, 2], D[3, 3])))
+        object.__setattr__(self, "_stack", _stack_terms(self._floats))
 
     # --- modal data ------------------------------------------------------------------------------
     @property
@@ -324,13 +408,32 @@ class TwoFlexibleLink(MechanicalModel):
         mdot_qd = np.sum(dM_qd * qd[:, :, None], axis=1)  # sum_k q'_k dM_k q'
         return mdot_qd - 0.5 * np.sum(dM_qd * qd[:, None, :], axis=2)
 
+    @last_call
+    def inertia_stack(self, q: np.ndarray, qd: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """(M, C q') at a stack of states (m, 4) -> (m, 4, 4), (m, 4) from the monomials of ``_stack_terms``
+        (two matrix products), [C q']_i = sum_k q'_k (dM_k q')_i - 1/2 q'^T dM_i q'; ``mass_matrices`` and
+        ``coriolis_forces`` to rounding (tested), kept for the last stack (the stacked law and forward
+        dynamics of ``ClosedLoop.loop_jacobian`` ask at the same stack)."""
+        st = self._stack
+        assert st is not None
+        m = q.shape[0]
+        delta = q[:, 1] + st.dphi1 * q[:, 2]
+        ones = np.ones(m)
+        monomials = (np.stack([ones, np.cos(delta), np.sin(delta)], axis=1)[:, st.trig]
+                     * np.stack([ones, q[:, 2], q[:, 2] ** 2], axis=1)[:, st.p1]
+                     * np.stack([ones, q[:, 3], q[:, 3] ** 2], axis=1)[:, st.p2])
+        M = (monomials @ st.mass).reshape(m, 4, 4)
+        dM_qd = np.einsum("mkij,mj->mki", (monomials @ st.derivatives).reshape(m, 4, 4, 4), qd)
+        return M, np.einsum("mki,mk->mi", dM_qd, qd) - 0.5 * np.einsum("mij,mj->mi", dM_qd, qd)
+
     def batched_accelerations(self, q: np.ndarray, qd: np.ndarray, u: np.ndarray) -> np.ndarray:
         """Forward dynamics q'' = M^-1 (H u - C q' - K q - D q') at a stack of states (m, 4), inputs (m, 2)
-        (``accelerations`` to rounding)."""
+        (``inertia_stack``; ``accelerations`` to rounding)."""
         q, qd, u = (np.asarray(v, dtype=float) for v in (q, qd, u))
         _, K, D = self._terms
-        rhs = u @ _H.T - self.coriolis_forces(q, qd) - q @ K.T - qd @ D.T
-        return np.linalg.solve(self.mass_matrices(q), rhs[..., None])[..., 0]
+        M, cq = self.inertia_stack(q, qd)
+        rhs = u @ _H.T - cq - q @ K.T - qd @ D.T
+        return np.linalg.solve(M, rhs[..., None])[..., 0]
 
     # --- the float route (ClosedLoop: one conversion of the state per evaluation) ---------------------
     def inertia_floats(self, q: Sequence[float],

@@ -358,3 +358,24 @@ def test_float_route_terms_are_kept_for_the_last_state_only(model: TwoFlexibleLi
     assert other[1] != first[1]
     assert_allclose(np.array(other[1]), model.coriolis_matrix(np.array(q), np.array([0.3, -0.2, 0.1, 0.06]))
                     @ np.array([0.3, -0.2, 0.1, 0.06]), rtol=1e-12)
+
+
+@pytest.mark.parametrize("EI", [10.0, 1.0e4])
+def test_stacked_monomial_terms_equal_the_frame_products_to_rounding(EI: float) -> None:
+    """``inertia_stack`` (M and dM/dq as constant matrices times monomials of cos, sin(delta), q_f1, q_f2)
+    against ``mass_matrices`` and ``coriolis_forces`` (products of the frame rows) on a random stack, and
+    the stacked forward dynamics against the single-state one; M is exactly symmetric."""
+    model = TwoFlexibleLink(EI=EI, m_h2=0.3)
+    rng = np.random.default_rng(23)
+    states = [random_state(rng) for _ in range(60)]
+    q, qd = np.array([s[0] for s in states]), np.array([s[1] for s in states])
+    M, cq = model.inertia_stack(q, qd)
+    M_ref, c_ref = model.mass_matrices(q), model.coriolis_forces(q, qd)
+    assert_allclose(M, M_ref, rtol=1e-12, atol=1e-14 * np.abs(M_ref).max())
+    assert_allclose(cq, c_ref, rtol=1e-12, atol=1e-13 * np.abs(c_ref).max())
+    assert np.array_equal(M, np.swapaxes(M, 1, 2))
+    u = rng.uniform(-2.0, 2.0, (60, 2))
+    qdd = model.batched_accelerations(q, qd, u)
+    for k in range(60):
+        ref = model.accelerations(q[k], qd[k], u[k])
+        assert_allclose(qdd[k], ref, rtol=1e-12, atol=1e-13 * np.abs(ref).max())
