@@ -20,12 +20,13 @@ workspace trajectory and interpolates ``q_fd`` with a periodic cubic spline (whi
 from __future__ import annotations
 
 import math
-from bisect import bisect_right
 from dataclasses import dataclass, field
 from functools import lru_cache
 from typing import Any
 
 import numpy as np
+
+from repro.analysis.float_spline import FloatPPoly
 
 
 def inverse_kinematics(p: np.ndarray, L1: float, L2: float, elbow: int = 1) -> np.ndarray:
@@ -166,7 +167,7 @@ class QuasiStaticReference:
     t_grid: np.ndarray = field(init=False, repr=False)
     q_f_grid: np.ndarray = field(init=False, repr=False)
     _spline: Any = field(init=False, repr=False)
-    _pieces: tuple = field(init=False, repr=False, compare=False)  # (breakpoints, coefficients) as floats
+    _float_spline: FloatPPoly = field(init=False, repr=False, compare=False)  # the spline's pieces on floats
 
     def __post_init__(self) -> None:
         period = float(getattr(self.trajectory, "period", np.nan))
@@ -189,8 +190,7 @@ class QuasiStaticReference:
 
         spline = CubicSpline(t, q_f, bc_type="periodic")
         object.__setattr__(self, "_spline", spline)
-        object.__setattr__(self, "_pieces", (t.tolist(), [tuple(map(tuple, spline.c[:, i, :].tolist()))
-                                                          for i in range(spline.c.shape[1])]))
+        object.__setattr__(self, "_float_spline", FloatPPoly.of(spline))
 
     @property
     def period(self) -> float:
@@ -203,19 +203,6 @@ class QuasiStaticReference:
         L1, L2 = self.model.L
         return virtual_motion(pos, vel, acc, L1, L2, self.elbow)
 
-    def _q_f(self, tm: float) -> np.ndarray:
-        """The spline q_f at tm in [0, period) (``t % period``) by scipy's piecewise-polynomial evaluation on
-        floats (the interval x_i <= tm < x_(i+1); ``sum_k c_k s^k`` by increasing powers of s = tm - x_i):
-        the spline's floats (tested) without its per-call array overhead."""
-        breaks, pieces = self._pieces
-        i = min(bisect_right(breaks, tm) - 1, len(pieces) - 1)
-        s = tm - breaks[i]
-        s2 = s * s
-        s3 = s2 * s
-        (c3a, c3b), (c2a, c2b), (c1a, c1b), (c0a, c0b) = pieces[i]  # highest power first
-        return np.array([((0.0 + c0a) + c1a * s) + c2a * s2 + c3a * s3,
-                         ((0.0 + c0b) + c1b * s) + c2b * s2 + c3b * s3])
-
     def __call__(self, t: float, rates: bool = True) -> ReferencePoint:
         """The desired motion at t; without ``rates`` the spline rates q_fd', q_fd'' are not evaluated
         (None: a law on the rates of eq. (18) does not read them, and they are two of the three spline
@@ -223,7 +210,7 @@ class QuasiStaticReference:
         Q, Qd, Qdd = self.virtual(t)
         tm = float(t) % self.period
         s = self._spline
-        q_f = self._q_f(tm)
+        q_f = np.array(self._float_spline(tm))  # the spline's floats without its per-call array handling
         return ReferencePoint(Q=Q, Qd=Qd, Qdd=Qdd, q_f=q_f, q_fd=s(tm, 1) if rates else None,
                               q_fdd=s(tm, 2) if rates else None, q_r=Q - self.model.beta * q_f)
 

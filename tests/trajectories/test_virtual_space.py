@@ -117,10 +117,10 @@ def test_virtual_motion_is_the_solve_of_eq_17_to_rounding() -> None:
 
 
 def test_spline_on_floats_is_scipys_to_the_bit(reference: QuasiStaticReference) -> None:
-    """``_q_f`` gives the CubicSpline's floats at random times of [0, period) (those of ``t % period``), at the
-    breakpoints and next to both ends."""
+    """The reference's q_f (``FloatPPoly``) is the CubicSpline's floats at random times, at the breakpoints
+    and next to both ends of the period."""
     rng = np.random.default_rng(5)
     period = reference.period
     times = np.concatenate([rng.uniform(0.0, period, 2000), reference.t_grid[:-1], [np.nextafter(period, 0.0)]])
     for tm in times.tolist():
-        assert reference._q_f(tm).tolist() == reference._spline(tm).tolist(), tm
+        assert reference(tm, rates=False).q_f.tolist() == reference._spline(tm).tolist(), tm
