@@ -38,10 +38,9 @@ the motor torques on ``q_r``.
 
 from __future__ import annotations
 
+import math
 from collections.abc import Sequence
 from dataclasses import dataclass, field
-
-import math
 
 import numpy as np
 
