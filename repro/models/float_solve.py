@@ -1,12 +1,13 @@
-"""Linear solves of size 3 on Python floats (the float routes of the closed loop: no array is built).
+"""Small linear solves on Python floats (the float routes of the closed loop: no array is built).
 
 ``solve3`` is Gaussian elimination with partial pivoting (row exchanges by the largest pivot), the method
 LAPACK's ``gesv`` uses, written out for a 3x3 system; it agrees with ``numpy.linalg.solve`` to rounding
-(tested), not to the bit.
+(tested), not to the bit. ``solve_spd`` is Cholesky for a symmetric positive definite matrix.
 """
 
 from __future__ import annotations
 
+import math
 from typing import Sequence
 
 
@@ -33,4 +34,35 @@ def solve3(A: Sequence[Sequence[float]], b: Sequence[float]) -> list[float]:
     return [x0, x1, x2]
 
 
-__all__ = ["solve3"]
+def solve_spd(M: Sequence[Sequence[float]], b: Sequence[float]) -> list[float]:
+    """x = M^-1 b for a symmetric positive definite M (rows of floats, any size), by Cholesky: no pivoting
+    needed, fewer operations than an LU (the 4 x 4 mass matrix of raouf2013's two flexible links)."""
+    n = len(b)
+    L = [[0.0] * n for _ in range(n)]
+    for j in range(n):
+        Lj = L[j]
+        d = M[j][j]
+        for k in range(j):
+            d -= Lj[k] * Lj[k]
+        Lj[j] = d = math.sqrt(d)
+        for i in range(j + 1, n):
+            Li = L[i]
+            v = M[i][j]
+            for k in range(j):
+                v -= Li[k] * Lj[k]
+            Li[j] = v / d
+    y = [0.0] * n
+    for i in range(n):
+        v = b[i]
+        for k in range(i):
+            v -= L[i][k] * y[k]
+        y[i] = v / L[i][i]
+    for i in range(n - 1, -1, -1):
+        v = y[i]
+        for k in range(i + 1, n):
+            v -= L[k][i] * y[k]
+        y[i] = v / L[i][i]
+    return y
+
+
+__all__ = ["solve3", "solve_spd"]

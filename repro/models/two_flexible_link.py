@@ -45,6 +45,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from repro.models.base import MechanicalModel, as_number, require_positive
+from repro.models.float_solve import solve_spd
 from repro.models.last_call import last_call
 from repro.models.beam_modes import BeamMode, first_clamped_mass_mode
 
@@ -68,37 +69,6 @@ class _FloatTerms:
     rot: tuple[tuple[float, ...], ...]  # the constant rotational part of M (4 x 4)
     k: tuple[float, float]  # modal stiffnesses k_1, k_2
     d: tuple[float, float]  # modal dampers D_33, D_44
-
-
-def _solve_spd(M: Sequence[Sequence[float]], b: Sequence[float]) -> list[float]:
-    """x = M^-1 b for a symmetric positive definite M, by Cholesky on Python floats (4 x 4: no pivoting
-    needed, fewer operations than an LU)."""
-    n = len(b)
-    L = [[0.0] * n for _ in range(n)]
-    for j in range(n):
-        Lj = L[j]
-        d = M[j][j]
-        for k in range(j):
-            d -= Lj[k] * Lj[k]
-        Lj[j] = d = math.sqrt(d)
-        for i in range(j + 1, n):
-            Li = L[i]
-            v = M[i][j]
-            for k in range(j):
-                v -= Li[k] * Lj[k]
-            Li[j] = v / d
-    y = [0.0] * n
-    for i in range(n):
-        v = b[i]
-        for k in range(i):
-            v -= L[i][k] * y[k]
-        y[i] = v / L[i][i]
-    for i in range(n - 1, -1, -1):
-        v = y[i]
-        for k in range(i + 1, n):
-            v -= L[k][i] * y[k]
-        y[i] = v / L[i][i]
-    return y
 
 
 @dataclass(frozen=True)
@@ -516,7 +486,7 @@ class TwoFlexibleLink(MechanicalModel):
         assert f is not None
         (k1, k2), (d1, d2) = f.k, f.d
         rhs = [u[0] - cq[0], u[1] - cq[1], -cq[2] - (k1 * q[2] + d1 * qd[2]), -cq[3] - (k2 * q[3] + d2 * qd[3])]
-        return _solve_spd(M, rhs)
+        return solve_spd(M, rhs)
 
     def accelerations(self, q: np.ndarray, qd: np.ndarray, u: np.ndarray) -> np.ndarray:
         """Forward dynamics q'' (``accelerations_floats``: the floats of the closed loop's float route)."""
