@@ -11,6 +11,7 @@ runner (repro.runner) turns them into Results, the report (repro.report) reads t
 
 from __future__ import annotations
 
+import functools
 import os
 import shlex
 import signal
@@ -29,7 +30,7 @@ from hydra.types import RunMode
 from omegaconf import DictConfig, OmegaConf, open_dict
 from omegaconf.errors import OmegaConfBaseException
 
-from repro import report, table_store
+from repro import figure_jobs, report, table_store
 from repro.cache import ResultCache
 from repro.config.schema import register
 from repro.errors import EXIT_BAD_INPUT, EXIT_INTERNAL, EXIT_INTERRUPTED, EXIT_OK, UserError, describe
@@ -39,7 +40,7 @@ from repro.plan_memo import PlanMemo
 from repro.preflight import check_overrides, check_syntax, check_writable, hydra_message, overrides_of
 from repro.report_stamp import ReportStamps
 from repro.results import Result
-from repro.runner import DoneFn, Ran, execute, execute_all, jobs_for, worker_pool
+from repro.runner import DoneFn, FollowUp, Ran, execute, execute_all, jobs_for, worker_pool
 from repro.sweep import RESULTS_POINTER, gather_interrupted, write_job_status
 
 CONF_DIR = Path(__file__).resolve().parents[1] / "conf"
@@ -111,17 +112,22 @@ class _Stores:
 
 
 def _report(cfg: DictConfig, task: list[str], planned: Plan, ran: Mapping[str, Ran],
-            stores: _Stores, jobs: int | None = None) -> report.Outcome:
-    """Write one paper's results folder and say what it holds; its figures are drawn in ``jobs``
-    processes (default ``cfg.jobs``)."""
+            stores: _Stores) -> report.Outcome:
+    """Write one paper's results folder and say what it holds; its figures are drawn in ``cfg.jobs``
+    processes."""
     outcome = report.write(planned, {k: v.result for k, v in ran.items()},
                            {k: v.source for k, v in ran.items()}, Path(str(cfg.results_dir)), _command(task),
-                           stores.figures, int(cfg.jobs) if jobs is None else jobs)
+                           stores.figures, int(cfg.jobs))
+    _say_report(planned, outcome)
+    return outcome
+
+
+def _say_report(planned: Plan, outcome: report.Outcome) -> None:
+    """What a paper's report holds: the figures drawn and taken from the store, the claims' counts."""
     drawn = len(planned.figures) - len(outcome.figures_reused) - len(outcome.figures_failed)
     _log(f"figures: {drawn} drawn, {len(outcome.figures_reused)} unchanged (taken from the figure store)")
     _log(f"wrote {outcome.folder}/REPORT.md; claims: {report.summary_line(outcome.counts)}")
     _say_outcome(outcome)
-    return outcome
 
 
 def _say_outcome(outcome: report.Outcome) -> None:
@@ -207,9 +213,9 @@ def _plan_all(cfg: DictConfig, keep: list[str], settings: list[str]) -> list[Pla
 
 def run_all(cfg: DictConfig, task: list[str]) -> int:
     """Every paper: all of them planned first (every check of every paper before any work), their runs
-    in one pool of workers, each paper's report as soon as its runs are done (while the workers run the
-    other papers', its figures drawn in this process; after the last run, in ``jobs`` processes), then
-    results/README.md; the worst exit status. Folders that are current are left as they are."""
+    in one pool of workers, each paper's report as soon as its runs are done (its figures drawn in the
+    same workers, ahead of the other papers' runs still queued; the rest of the folder in this process),
+    then results/README.md; the worst exit status. Folders that are current are left as they are."""
     if cfg.experiment is not None:
         raise UserError("experiment= names an experiment of one paper; use it with paper=<key>")
     keep = [o for o in task if not o.startswith("paper=")]
@@ -228,25 +234,27 @@ def run_all(cfg: DictConfig, task: list[str]) -> int:
             continue
         plans.append(planned)
         tasks.append(paper_task)
-    reported: set[int] = set()
 
-    def report_one(i: int, ran: Mapping[str, Ran], jobs: int | None = None) -> None:
-        outcome = _report(cfg, tasks[i], plans[i], ran, stores, jobs)
-        _stamp(tasks[i], plans[i], outcome, stores)
-        codes.append(outcome.exit_code)
-        reported.add(i)
+    def report_of(i: int, ran: dict[str, Ran]) -> FollowUp:
+        """Paper i's report once its runs are done: its figures drawn in the workers, ahead of the
+        other papers' runs still queued, then the rest of its folder here."""
+        steps = report.writing(plans[i], {k: v.result for k, v in ran.items()},
+                               {k: v.source for k, v in ran.items()}, Path(str(cfg.results_dir)),
+                               _command(tasks[i]), stores.figures)
+        order = figure_jobs.longest_first(next(steps))
 
-    def while_running(i: int, ran: dict[str, Ran]) -> None:
-        progress.clear()
-        report_one(i, ran, jobs=1)  # the workers are busy with the other papers' runs
+        def then(drawn: list[tuple[bool, list[str]]]) -> None:
+            progress.clear()
+            outcome = report.finish(steps, {job.figure: out for job, out in zip(order, drawn)})
+            _say_report(plans[i], outcome)
+            _stamp(tasks[i], plans[i], outcome, stores)
+            codes.append(outcome.exit_code)
+        return FollowUp(tuple(functools.partial(figure_jobs.draw_one, job) for job in order), then)
 
     progress = Progress()
-    ran = execute_all(plans, stores.results, int(cfg.jobs), progress, _done(progress),
-                      while_running) if plans else []
+    if plans:
+        execute_all(plans, stores.results, int(cfg.jobs), progress, _done(progress), report_of)
     progress.clear()
-    for i, r in enumerate(ran):
-        if i not in reported:
-            report_one(i, r)
     index = report.write_index(Path(str(cfg.results_dir)), papers())
     _log(f"wrote {index}")
     return max(codes, default=0)

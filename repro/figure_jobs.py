@@ -36,14 +36,18 @@ def draw_one(job: FigureJob) -> tuple[bool, list[str]]:
         return False, [f"not drawn: {type(exc).__name__}: {exc}"]
 
 
+def longest_first(todo: Sequence[FigureJob]) -> list[FigureJob]:
+    """The jobs in the order to hand them to workers: the longest first, so that no worker is left with
+    a long figure at the end (a figure's cost grows with the samples it plots)."""
+    return sorted(todo, key=lambda job: -sum(int(r.data.size) for r in job.runs.values()))
+
+
 def draw_figures(todo: Sequence[FigureJob], jobs: int = 1) -> dict[str, tuple[bool, list[str]]]:
     """Draw every job (module docstring): figure id -> (drawn, notes)."""
     workers = jobs_for(jobs, len(todo))
     if workers <= 1:
         return {job.figure: draw_one(job) for job in todo}
-    # the longest first, so that no worker is left with a long figure at the end: a figure's cost grows
-    # with the samples it plots
-    order = sorted(todo, key=lambda job: -sum(int(r.data.size) for r in job.runs.values()))
+    order = longest_first(todo)
     with worker_pool(workers) as pool:
         outcomes = dict(zip((job.figure for job in order), pool.map(draw_one, order)))
     return {job.figure: outcomes[job.figure] for job in todo}

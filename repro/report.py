@@ -16,7 +16,7 @@ from dataclasses import dataclass
 from datetime import datetime, timezone
 from importlib import metadata
 from pathlib import Path
-from typing import Any, Iterable, Mapping
+from typing import Any, Generator, Iterable, Mapping
 
 import yaml
 
@@ -159,7 +159,30 @@ def write(plan: Plan, ran: Mapping[str, Result], sources: Mapping[str, str], res
           command: str, figures: FigureStore | None = None, jobs: int = 1) -> Outcome:
     """Write the paper's results folder (module docstring); a figure whose content address is in
     ``figures`` is copied from there instead of drawn, the others are drawn in ``jobs`` processes
-    (:func:`repro.figure_jobs.draw_figures`; 0: one per core)."""
+    (:func:`repro.figure_jobs.draw_figures`; 0: one per core; in this process when the caller keeps the
+    figure objects, ``KEEP_FIGURES``)."""
+    steps = writing(plan, ran, sources, results_dir, command, figures)
+    todo = next(steps)
+    return finish(steps, draw_figures(todo, 1 if KEEP_FIGURES.get() is not None else jobs))
+
+
+def finish(steps: Generator[list[FigureJob], Mapping[str, tuple[bool, list[str]]], Outcome],
+           drawn: Mapping[str, tuple[bool, list[str]]]) -> Outcome:
+    """The rest of :func:`writing` once its figures are drawn (``drawn``: figure id -> (drawn, notes))."""
+    try:
+        steps.send(drawn)
+    except StopIteration as stop:
+        return stop.value
+    raise RuntimeError("report.writing went on after its figures were drawn")
+
+
+def writing(plan: Plan, ran: Mapping[str, Result], sources: Mapping[str, str], results_dir: Path,
+            command: str, figures: FigureStore | None = None
+            ) -> Generator[list[FigureJob], Mapping[str, tuple[bool, list[str]]], Outcome]:
+    """:func:`write` in two steps, for a caller that draws the figures elsewhere (``repro.cli.run_all``:
+    in the workers that still run other papers): it yields the figures to draw (their PNGs go into the
+    folder being written), is sent what :func:`repro.figure_jobs.draw_one` gave for each (figure id ->
+    (drawn, notes)) and returns the Outcome; closed before that, it leaves the folder as it was."""
     folder = Path(results_dir) / plan.key
     baseline = {name: ran[name] for name in plan.selected if name in ran}
     with AtomicFolder(folder, keep=plan.partial) as tmp:
@@ -200,7 +223,7 @@ def write(plan: Plan, ran: Mapping[str, Result], sources: Mapping[str, str], res
             if fkey is not None:
                 keys[fid] = fkey
             todo.append(FigureJob(fid, dict(spec), {n: drawable[n] for n in dict.fromkeys(names)}, dest))
-        drawn = draw_figures(todo, 1 if keep else jobs)
+        drawn = yield todo
         for fid in plan.figures:
             if fid in found:
                 captions[fid] = found[fid][1]

@@ -14,10 +14,11 @@ import signal
 import sys
 import time
 import traceback
-from concurrent.futures import Future, ProcessPoolExecutor, as_completed
+from collections import deque
+from concurrent.futures import FIRST_COMPLETED, Future, ProcessPoolExecutor, wait
 from contextlib import contextmanager
 from dataclasses import dataclass
-from typing import Callable, Iterator, Sequence
+from typing import Any, Callable, Iterator, Sequence
 
 import pandas as pd
 
@@ -40,8 +41,19 @@ class Ran:
     source: str
 
 
-#: (index of a plan, its runs) when its last run has finished (:func:`execute_all`)
-PlanFinishedFn = Callable[[int, dict[str, Ran]], None]
+@dataclass(frozen=True)
+class FollowUp:
+    """What a plan asks for once its last run has finished (:func:`execute_all`): ``tasks``, calls without
+    arguments that pickle (e.g. ``functools.partial`` of a module-level function), computed in the
+    workers before any run still queued; then ``then(their results, in the order of tasks)``, in this
+    process. A paper's figures and its report (``repro.cli.run_all``)."""
+
+    tasks: Sequence[Callable[[], Any]]
+    then: Callable[[list[Any]], None]
+
+
+#: (index of a plan, its runs) when its last run has finished -> its follow-up, if any (:func:`execute_all`)
+PlanFinishedFn = Callable[[int, dict[str, Ran]], FollowUp | None]
 
 
 def run_one(run: Run, progress: ProgressFn | None = None) -> Result:
@@ -69,6 +81,10 @@ def _child(run: Run) -> Result:
     return run_one(run)
 
 
+def _call(task: Callable[[], Any]) -> Any:
+    return task()
+
+
 def jobs_for(requested: int, n_runs: int) -> int:
     """Worker processes: ``requested`` (0: one per core), never more than there are runs."""
     cores = len(os.sched_getaffinity(0)) if hasattr(os, "sched_getaffinity") else (os.cpu_count() or 1)
@@ -88,10 +104,12 @@ def execute_all(plans: Sequence[Plan], cache: ResultCache | None, jobs: int = 0,
     slowest run of one paper while another paper's runs queue; per plan, what :func:`execute` returns.
     With more than one plan, ``done`` and ``progress`` name a run ``<paper>/<run id>``.
 
-    ``plan_finished(i, ran)`` is called, in this process, when the last run of plan ``i`` has finished
-    while the workers still compute other plans' runs (``ran``: what this function returns for it), so
-    that the plan's report is written while they run instead of after the last; it is not called for the
-    plans that finish with the last run, nor when everything runs in this process."""
+    ``plan_finished(i, ran)`` is called in this process once for every plan ``i``, as soon as its last
+    run has finished (``ran``: what this function returns for it; at once for a plan the cache holds
+    entirely). The tasks of the ``FollowUp`` it returns are computed in the same workers, ahead of the
+    runs still queued, while the workers go on with the other plans' runs; its ``then`` is called when
+    they are done. Everything has run, follow-ups included, when this function returns. With one worker
+    (``jobs=1``, or a single run) the runs and the tasks are computed in this process, in turn."""
     outs: list[dict[str, Ran]] = [{} for _ in plans]
     many = len(plans) > 1
 
@@ -110,6 +128,7 @@ def execute_all(plans: Sequence[Plan], cache: ResultCache | None, jobs: int = 0,
     todo: dict[str, list[tuple[int, Run]]] = {}  # content address -> the runs that share it
 
     left = [len(plan.compute) for plan in plans]  # per plan, its runs not yet finished
+    queue = _WorkQueue()
 
     def finished(i: int, run: Run, ran: Ran) -> None:
         nonlocal count
@@ -118,6 +137,13 @@ def execute_all(plans: Sequence[Plan], cache: ResultCache | None, jobs: int = 0,
         left[i] -= 1
         if done is not None:
             done(label(i, run), ran.result, ran.source, count, total)
+        if left[i] == 0:
+            hand_over(i)
+
+    def hand_over(i: int) -> None:
+        follow = plan_finished(i, outs[i]) if plan_finished is not None else None
+        if follow is not None:
+            queue.follow(follow)
 
     for i, plan in enumerate(plans):
         for run in plan.compute:
@@ -127,6 +153,8 @@ def execute_all(plans: Sequence[Plan], cache: ResultCache | None, jobs: int = 0,
                 continue
             reasons[(i, run.id)] = found.reason if found is not None else "computed: cache=false"
             todo.setdefault(run.cache_key().value, []).append((i, run))
+        if not plan.compute:
+            hand_over(i)
 
     def store(i: int, run: Run, res: Result) -> None:
         if cache is not None:
@@ -138,23 +166,103 @@ def execute_all(plans: Sequence[Plan], cache: ResultCache | None, jobs: int = 0,
     # stopped part-way has every verdict's own runs, and the sensitivity matrix fills in from the cache
     rank = {"experiment": 0, "control": 1, "alternative": 2}
     first = sorted((group[0] for group in todo.values()), key=lambda item: rank.get(item[1].role, 3))
+    queue.runs.extend(first)
     workers = jobs_for(jobs, len(first))
     if workers <= 1:
-        for i, run in first:
+        while True:
+            tasks = queue.take_tasks()
+            if tasks:  # a follow-up's tasks (a paper's figures): in processes of their own when several
+                for task, result in zip(tasks, _compute(tasks, jobs)):
+                    queue.task_done(task, result)
+                continue
+            if not queue.runs:
+                return outs
+            i, run = queue.runs.popleft()
             report = None if progress is None else (lambda rid, t, i=i, run=run: progress(label(i, run), t))
             store(i, run, run_one(run, report))
-        return outs
     with worker_pool(workers) as pool:
-        futures: dict[Future[Result], tuple[int, Run]] = {pool.submit(_child, run): (i, run)
-                                                          for i, run in first}
-        for future in as_completed(futures):
-            i, run = futures[future]
-            store(i, run, future.result())
-            if plan_finished is not None and count < total:
-                for j in dict.fromkeys(j for j, _ in todo[run.cache_key().value]):
-                    if left[j] == 0:
-                        plan_finished(j, outs[j])
+        # a bounded number in flight, so that a follow-up's tasks pass the runs still queued here: the
+        # workers' own queue holds one call each beyond those they compute
+        running: dict[Future[Any], _Task | tuple[int, Run]] = {}
+
+        def top_up() -> None:
+            while len(running) < 2 * workers and (item := queue.next()) is not None:
+                running[pool.submit(_call, item.task) if isinstance(item, _Task)
+                        else pool.submit(_child, item[1])] = item
+
+        top_up()
+        while running:
+            ready, _ = wait(running, return_when=FIRST_COMPLETED)
+            for future in ready:
+                item = running.pop(future)
+                if isinstance(item, _Task):
+                    queue.task_done(item, future.result())
+                else:
+                    store(*item, future.result())
+            top_up()
     return outs
+
+
+@dataclass(frozen=True)
+class _Task:
+    """Task ``index`` of a follow-up."""
+
+    follow: FollowUp
+    index: int
+
+    @property
+    def task(self) -> Callable[[], Any]:
+        """The call to compute (it pickles; the follow-up's ``then`` need not)."""
+        return self.follow.tasks[self.index]
+
+
+def _compute(tasks: Sequence[_Task], jobs: int) -> list[Any]:
+    """The tasks' results, in this process or, when there are several, in ``jobs`` processes."""
+    workers = jobs_for(jobs, len(tasks))
+    if workers <= 1:
+        return [task.task() for task in tasks]
+    with worker_pool(workers) as pool:
+        return list(pool.map(_call, [task.task for task in tasks]))
+
+
+class _WorkQueue:
+    """What :func:`execute_all` computes next: the tasks of the follow-ups handed over so far, in the
+    order they were handed over, before the runs (``runs``: (plan index, run), in their order); a
+    follow-up's ``then`` once its last task is done (at once for one without tasks)."""
+
+    def __init__(self) -> None:
+        self.runs: deque[tuple[int, Run]] = deque()
+        self._tasks: deque[_Task] = deque()
+        self._results: dict[int, list[Any]] = {}  # id of a follow-up -> its results so far, by index
+        self._open: dict[int, int] = {}  # id of a follow-up -> its tasks not yet done
+
+    def follow(self, follow: FollowUp) -> None:
+        if not follow.tasks:
+            follow.then([])
+            return
+        self._results[id(follow)] = [None] * len(follow.tasks)
+        self._open[id(follow)] = len(follow.tasks)
+        self._tasks.extend(_Task(follow, k) for k in range(len(follow.tasks)))
+
+    def take_tasks(self) -> list[_Task]:
+        """Every task queued so far (they are then computed by the caller)."""
+        tasks = list(self._tasks)
+        self._tasks.clear()
+        return tasks
+
+    def next(self) -> _Task | tuple[int, Run] | None:
+        if self._tasks:
+            return self._tasks.popleft()
+        return self.runs.popleft() if self.runs else None
+
+    def task_done(self, task: _Task, result: Any) -> None:
+        key = id(task.follow)
+        self._results[key][task.index] = result
+        self._open[key] -= 1
+        if self._open[key] == 0:
+            results = self._results.pop(key)
+            del self._open[key]
+            task.follow.then(results)
 
 
 @contextmanager

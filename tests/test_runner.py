@@ -3,6 +3,7 @@ process (bit for bit), and a content address shared by runs is computed once."""
 
 from __future__ import annotations
 
+import functools
 from collections.abc import Iterator
 from pathlib import Path
 
@@ -14,7 +15,7 @@ from repro.cache import ResultCache
 from repro.cli import CONF_DIR
 from repro.config.schema import register
 from repro.plan import Plan, make_plan
-from repro.runner import execute, execute_all
+from repro.runner import FollowUp, _Task, _WorkQueue, execute, execute_all
 
 _SHORT = {"veldpaus1996": ("experiment=fig3", "sim.duration=0.3"),
           "tenbult1993": ("experiment=fig1", "sim.duration=0.3")}
@@ -52,30 +53,65 @@ def test_one_pool_for_several_papers_equals_each_alone(tmp_path: Path) -> None:
             pd.testing.assert_frame_equal(a[rid].result.data, b[rid].result.data, check_exact=True)
 
 
-def test_a_plan_done_while_others_run_is_handed_over_at_once() -> None:
-    """plan_finished: called in the pool for every plan but the one that finishes with the last run, with
-    that plan's complete runs (what execute_all returns for it), after its last run's done line; never
-    called when everything runs in this process."""
+def _square(x: int) -> int:
+    return x * x
+
+
+@pytest.mark.parametrize("jobs", [1, 2])
+def test_a_plan_done_is_handed_over_at_once_and_its_follow_up_computed(jobs: int) -> None:
+    """plan_finished: called once for every plan, after its last run's done line, with that plan's
+    complete runs (what execute_all returns for it); its follow-up's tasks are computed (in the workers,
+    or in this process with jobs=1) and ``then`` gets their results in the order of the tasks, before
+    execute_all returns."""
     plans = [_plan(key) for key in _SHORT]
     events: list[tuple[str, str]] = []
     handed: dict[int, dict] = {}
+    followed: dict[int, list] = {}
 
-    def finished(i: int, ran: dict) -> None:
+    def finished(i: int, ran: dict) -> FollowUp:
         events.append(("plan", plans[i].key))
         handed[i] = dict(ran)
+        return FollowUp(tuple(functools.partial(_square, k) for k in range(5)),
+                        lambda out, i=i: followed.setdefault(i, out))
 
-    out = execute_all(plans, None, jobs=2, done=lambda rid, *_: events.append(("run", rid.split("/")[0])),
+    out = execute_all(plans, None, jobs=jobs, done=lambda rid, *_: events.append(("run", rid.split("/")[0])),
                       plan_finished=finished)
-    assert len(handed) == len(plans) - 1
-    last = events[-1][1]
-    assert all(plans[i].key != last for i in handed)
+    assert sorted(handed) == sorted(followed) == list(range(len(plans)))
+    assert all(result == [k * k for k in range(5)] for result in followed.values())
     for i, ran in handed.items():
         assert ran.keys() == out[i].keys() == {r.id for r in plans[i].compute}
         position = events.index(("plan", plans[i].key))
         assert all(e != ("run", plans[i].key) for e in events[position:])  # after its last run
-    serial: list[int] = []
-    execute_all(plans, None, jobs=1, plan_finished=lambda i, ran: serial.append(i))
-    assert serial == []
+    assert execute_all(plans, None, jobs=jobs, plan_finished=lambda i, ran: None)  # no follow-up: nothing more
+
+
+def test_a_plan_the_cache_holds_is_handed_over_before_any_run(tmp_path: Path) -> None:
+    plans = [_plan(key) for key in _SHORT]
+    cache = ResultCache(tmp_path / "cache")
+    execute_all(plans[:1], cache, jobs=1)  # the first plan's runs are now in the cache
+    events: list[str] = []
+    execute_all(plans, cache, jobs=2, done=lambda rid, res, source, *_: events.append(source),
+                plan_finished=lambda i, ran: events.append(f"plan {i}"))
+    assert events.index("plan 0") < min(k for k, e in enumerate(events) if not e.startswith(("cached", "plan")))
+
+
+def test_follow_up_tasks_pass_the_queued_runs() -> None:
+    """The work queue hands out every task of a follow-up before the runs still queued, in order, and
+    calls ``then`` once, when the last task is done (at once for a follow-up without tasks)."""
+    queue = _WorkQueue()
+    queue.runs.extend([(0, "run a"), (0, "run b")])  # type: ignore[list-item]
+    assert queue.next() == (0, "run a")
+    got: list[list] = []
+    queue.follow(FollowUp((functools.partial(_square, 2), functools.partial(_square, 3)), got.append))
+    first, second = queue.next(), queue.next()
+    assert isinstance(first, _Task) and isinstance(second, _Task)
+    assert queue.next() == (0, "run b")
+    queue.task_done(second, second.task())
+    assert got == []
+    queue.task_done(first, first.task())
+    assert got == [[4, 9]]
+    queue.follow(FollowUp((), got.append))
+    assert got == [[4, 9], []] and queue.next() is None
 
 
 def test_a_shared_content_address_is_computed_once() -> None:
