@@ -55,13 +55,18 @@ How the terms are computed
 Two routes, one for speed and one as its check (the paper prints no matrices: "widely available in the
 current literature", sec. V, so the model is ours and so are the algorithms):
 
-* Fast, used by the simulation and the controllers: the link part of ``M`` by the composite-rigid-body
-  algorithm and ``C(q, q') q' + g(q)`` by the recursive Newton-Euler algorithm (Featherstone, *Rigid
-  Body Dynamics Algorithms*, 2008, sec. 6.2 (CRBA) and sec. 5.3 (RNEA); here in base-frame coordinates,
-  where the forward recursions are cumulative sums over the chain and the backward ones reverse sums, so
-  each pass is a handful of vectorised numpy operations). ``accelerations`` evaluates the kinematics
-  once for both. ``body_jacobian_rate`` (``J_b'(q, q') q'``) is the end-effector acceleration of the
-  same forward recursion at ``q'' = 0``.
+* Fast, used by the controllers (``mass_matrix``, ``link_bias_torques``, ``body_jacobian_rate``): the link
+  part of ``M`` by the composite-rigid-body algorithm and ``C(q, q') q' + g(q)`` by the recursive
+  Newton-Euler algorithm (Featherstone, *Rigid Body Dynamics Algorithms*, 2008, sec. 6.2 (CRBA) and
+  sec. 5.3 (RNEA); here in base-frame coordinates, where the forward recursions are cumulative sums over
+  the chain and the backward ones reverse sums, so each pass is a handful of vectorised numpy
+  operations). ``accelerations_arrays`` evaluates the kinematics once for both. ``body_jacobian_rate``
+  (``J_b'(q, q') q'``) is the end-effector acceleration of the same forward recursion at ``q'' = 0``.
+* Fastest, used by the simulation (``accelerations``, ``accelerations_floats``): the same two algorithms
+  on Python floats, link by link (``link_dynamics_floats``), and a Cholesky solve; at n = 7 the numpy
+  route's cost is the overhead of its few dozen small array operations, which the float route does not
+  pay (about 4x less per evaluation). It agrees with the array route to rounding (tested), not to the
+  bit (other summation orders).
 * Reference: ``_link_mass_matrix`` (``M`` from the centre-of-mass Jacobians, the formula above) and
   ``mass_matrix_derivatives`` by complex-step differentiation of it: ``dM/dq_k = Im M(q + i h e_k) / h``
   with ``h = 1e-30``, exact to round-off (no subtraction). Every operation in ``_link_mass_matrix`` (sin,
@@ -76,10 +81,12 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass, field
+from typing import Sequence
 
 import numpy as np
 
 from repro.models.base import MechanicalModel, require_positive
+from repro.models.float_solve import solve_spd
 
 _H = np.zeros((7, 6))
 _H[6, 0] = 1.0
@@ -221,6 +228,11 @@ class UR5Flexible(MechanicalModel):
         object.__setattr__(self, "_dh_cos", dh_cos)
         object.__setattr__(self, "_dh_sin", dh_sin)
         object.__setattr__(self, "_dh_const", dh_const)
+        # per link, the constants of the float route: (d, a, cos alpha, sin alpha, m, centre of mass in the
+        # DH frame, principal inertias about it along x_i, y_i, z_i)
+        object.__setattr__(self, "_float_links", tuple(
+            (self.d[i], self.a[i], float(ca[i]), float(sa[i]), self.masses[i], *self.com[i],
+             *(float(v) for v in inertia[i])) for i in range(6)))
 
     # --- kinematics (batched, real or complex) ------------------------------------------------
     def _frames(self, qs: np.ndarray) -> np.ndarray:
@@ -342,6 +354,107 @@ class UR5Flexible(MechanicalModel):
         v_b, w_b = Rt @ p_dot, Rt @ w
         return np.concatenate([Rt @ p_ddot - _cross3(w_b, v_b), Rt @ w_dot])
 
+    # --- dynamics on Python floats (the route of the simulation) --------------------------------------
+    def link_dynamics_floats(self, q: Sequence[float], qd: Sequence[float]
+                             ) -> tuple[list[list[float]], list[float]]:
+        """(M_L(q), C_L(q, q') q_L' + g(q)): the link part of M (6 x 6 rows) and the bias torques (6) on
+        Python floats, for the link angles and rates q[:6], qd[:6] (the float route of ``accelerations``).
+
+        The same algorithms as ``_crba`` and ``_rnea``, written per link in classical base-frame vectors:
+
+        * frames: ``T_0i = T_0,i-1 Rz(q_i) Tz(d_i) Tx(a_i) Rx(alpha_i)`` column by column,
+          ``x_i = c x + s y``, ``y' = c y - s x``, ``o_i = o_{i-1} + d_i z + a_i x_i``,
+          ``y_i = ca y' + sa z``, ``z_i = ca z - sa y'`` (x, y, z the columns of R_0,i-1);
+        * Newton-Euler at ``q'' = 0`` (Featherstone 2008, sec. 5.3, with classical accelerations; gravity
+          as the base accelerating up, ``a_0 = g e_z``): ``w_i = w_{i-1} + e_i q_i'``,
+          ``w_i' = w_{i-1}' + w_{i-1} x e_i q_i'``, ``a_i = a_{i-1} + w_i' x r + w_i x (w_i x r)`` for the
+          origins (``r = o_i - o_{i-1}``) and likewise for the centre of mass ``c_i`` from ``o_i``; link force
+          ``f_i = m_i a_ci`` and moment ``n_i = I_i w_i' + w_i x I_i w_i`` (``I_i = R_i diag(I) R_i^T``,
+          about ``c_i``); joint j carries ``tau_j = s_j . sum_{i >= j} [n_i + c_i x f_i; f_i]`` with the
+          joint's motion ``s_j = [e_j; p_j x e_j]`` (axis ``e_j = z_{j-1}`` through ``p_j = o_{j-1}``);
+        * composite rigid bodies (Featherstone 2008, sec. 6.2): the subtree of link k (mass ``m^c``, first
+          moment ``h^c = sum m_i c_i``, inertia ``I^c_O = sum I_i + m_i (|c_i|^2 1 - c_i c_i^T)`` about the
+          base origin) turning at unit rate about joint k has the momentum
+          ``[I^c_O e_k + h^c x v_k; m^c v_k + e_k x h^c]``, ``v_k = p_k x e_k``, and
+          ``M_jk = s_j . momentum_k`` for ``j <= k``.
+
+        Agrees with the array route to rounding (tested), not to the bit (other summation orders).
+        """
+        x0, x1, x2, y0, y1, y2, z0, z1, z2 = 1.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 1.0  # R_0,i-1
+        o0 = o1 = o2 = 0.0  # o_{i-1}
+        w0 = w1 = w2 = b0 = b1 = b2 = 0.0  # angular velocity and acceleration of link i-1
+        a0, a1, a2 = 0.0, 0.0, self.g  # acceleration of o_{i-1}
+        motions = []  # s_j = (e_j, v_j = p_j x e_j)
+        bodies = []  # per link: its inertia about the base origin (m, m c, I_O) and its force [n + c x f; f]
+        for (d, a, ca, sa, m, px, py, pz, ix, iy, iz), qi, qdi in zip(self._float_links, q, qd):
+            e0, e1, e2 = z0, z1, z2
+            motions.append((e0, e1, e2, o1 * e2 - o2 * e1, o2 * e0 - o0 * e2, o0 * e1 - o1 * e0))
+            c, s = math.cos(qi), math.sin(qi)
+            x0, x1, x2, y0, y1, y2 = c * x0 + s * y0, c * x1 + s * y1, c * x2 + s * y2, \
+                c * y0 - s * x0, c * y1 - s * x1, c * y2 - s * x2
+            r0, r1, r2 = d * z0 + a * x0, d * z1 + a * x1, d * z2 + a * x2  # o_i - o_{i-1}
+            o0, o1, o2 = o0 + r0, o1 + r1, o2 + r2
+            y0, y1, y2, z0, z1, z2 = ca * y0 + sa * z0, ca * y1 + sa * z1, ca * y2 + sa * z2, \
+                ca * z0 - sa * y0, ca * z1 - sa * y1, ca * z2 - sa * y2
+            # velocities and accelerations (q'' = 0)
+            u0, u1, u2 = e0 * qdi, e1 * qdi, e2 * qdi
+            b0, b1, b2 = b0 + w1 * u2 - w2 * u1, b1 + w2 * u0 - w0 * u2, b2 + w0 * u1 - w1 * u0
+            w0, w1, w2 = w0 + u0, w1 + u1, w2 + u2
+            t0, t1, t2 = w1 * r2 - w2 * r1, w2 * r0 - w0 * r2, w0 * r1 - w1 * r0
+            a0 += b1 * r2 - b2 * r1 + w1 * t2 - w2 * t1
+            a1 += b2 * r0 - b0 * r2 + w2 * t0 - w0 * t2
+            a2 += b0 * r1 - b1 * r0 + w0 * t1 - w1 * t0
+            r0, r1, r2 = px * x0 + py * y0 + pz * z0, px * x1 + py * y1 + pz * z1, px * x2 + py * y2 + pz * z2
+            c0, c1, c2 = o0 + r0, o1 + r1, o2 + r2  # centre of mass c_i
+            t0, t1, t2 = w1 * r2 - w2 * r1, w2 * r0 - w0 * r2, w0 * r1 - w1 * r0
+            f0 = m * (a0 + b1 * r2 - b2 * r1 + w1 * t2 - w2 * t1)
+            f1 = m * (a1 + b2 * r0 - b0 * r2 + w2 * t0 - w0 * t2)
+            f2 = m * (a2 + b0 * r1 - b1 * r0 + w0 * t1 - w1 * t0)
+            # I_i = ix x x^T + iy y y^T + iz z z^T about c_i, in the base frame
+            X0, X1, X2, Y0, Y1, Y2, Z0, Z1, Z2 = ix * x0, ix * x1, ix * x2, iy * y0, iy * y1, iy * y2, \
+                iz * z0, iz * z1, iz * z2
+            I00, I01, I02 = X0 * x0 + Y0 * y0 + Z0 * z0, X0 * x1 + Y0 * y1 + Z0 * z1, X0 * x2 + Y0 * y2 + Z0 * z2
+            I11, I12, I22 = X1 * x1 + Y1 * y1 + Z1 * z1, X1 * x2 + Y1 * y2 + Z1 * z2, X2 * x2 + Y2 * y2 + Z2 * z2
+            h0, h1, h2 = I00 * w0 + I01 * w1 + I02 * w2, I01 * w0 + I11 * w1 + I12 * w2, \
+                I02 * w0 + I12 * w1 + I22 * w2
+            n0 = I00 * b0 + I01 * b1 + I02 * b2 + w1 * h2 - w2 * h1 + c1 * f2 - c2 * f1
+            n1 = I01 * b0 + I11 * b1 + I12 * b2 + w2 * h0 - w0 * h2 + c2 * f0 - c0 * f2
+            n2 = I02 * b0 + I12 * b1 + I22 * b2 + w0 * h1 - w1 * h0 + c0 * f1 - c1 * f0
+            mc0, mc1, mc2 = m * c0, m * c1, m * c2
+            bodies.append((m, mc0, mc1, mc2, I00 + mc1 * c1 + mc2 * c2, I01 - mc0 * c1, I02 - mc0 * c2,
+                           I11 + mc0 * c0 + mc2 * c2, I12 - mc1 * c2, I22 + mc0 * c0 + mc1 * c1,
+                           n0, n1, n2, f0, f1, f2))
+        # backward: subtree sums, the bias torques and the composite momenta
+        M = [[0.0] * 6 for _ in range(6)]
+        bias = [0.0] * 6
+        m_c = h0 = h1 = h2 = J00 = J01 = J02 = J11 = J12 = J22 = N0 = N1 = N2 = F0 = F1 = F2 = 0.0
+        for k in range(5, -1, -1):
+            m, mc0, mc1, mc2, I00, I01, I02, I11, I12, I22, n0, n1, n2, f0, f1, f2 = bodies[k]
+            m_c += m
+            h0, h1, h2 = h0 + mc0, h1 + mc1, h2 + mc2
+            J00, J01, J02, J11, J12, J22 = J00 + I00, J01 + I01, J02 + I02, J11 + I11, J12 + I12, J22 + I22
+            N0, N1, N2, F0, F1, F2 = N0 + n0, N1 + n1, N2 + n2, F0 + f0, F1 + f1, F2 + f2
+            e0, e1, e2, v0, v1, v2 = motions[k]
+            bias[k] = e0 * N0 + e1 * N1 + e2 * N2 + v0 * F0 + v1 * F1 + v2 * F2
+            p0 = J00 * e0 + J01 * e1 + J02 * e2 + h1 * v2 - h2 * v1
+            p1 = J01 * e0 + J11 * e1 + J12 * e2 + h2 * v0 - h0 * v2
+            p2 = J02 * e0 + J12 * e1 + J22 * e2 + h0 * v1 - h1 * v0
+            l0, l1, l2 = m_c * v0 + e1 * h2 - e2 * h1, m_c * v1 + e2 * h0 - e0 * h2, m_c * v2 + e0 * h1 - e1 * h0
+            for j in range(k + 1):
+                s0, s1, s2, s3, s4, s5 = motions[j]
+                M[j][k] = M[k][j] = s0 * p0 + s1 * p1 + s2 * p2 + s3 * l0 + s4 * l1 + s5 * l2
+        return M, bias
+
+    def accelerations_floats(self, q: list[float], qd: list[float], u: list[float]) -> list[float]:
+        """q'' = M^-1 (H u - C q' - forces) on Python floats (``FloatDynamics``): the link part by
+        ``link_dynamics_floats`` and a Cholesky solve, the motor by its own row."""
+        M, bias = self.link_dynamics_floats(q, qd)
+        tau = self.K * (q[6] - q[0]) + self.C * (qd[6] - qd[0])
+        rhs = [-bias[0] + tau, u[1] - bias[1], u[2] - bias[2], u[3] - bias[3], u[4] - bias[4], u[5] - bias[5]]
+        qdd = solve_spd(M, rhs)
+        qdd.append((u[0] - tau) / self.J_m)
+        return qdd
+
     @staticmethod
     def _links(q: np.ndarray) -> np.ndarray:
         q = np.asarray(q, dtype=float)
@@ -409,8 +522,16 @@ class UR5Flexible(MechanicalModel):
         return f
 
     def accelerations(self, q: np.ndarray, qd: np.ndarray, u: np.ndarray) -> np.ndarray:
-        """Forward dynamics q'' = M^-1 (H u - C q' - forces), M by the CRBA and C q' + g by the RNEA on one
-        evaluation of the kinematics."""
+        """Forward dynamics q'' = M^-1 (H u - C q' - forces) on the float route (``accelerations_floats``;
+        ``accelerations_arrays`` is its check)."""
+        q, qd, u = np.asarray(q, dtype=float), np.asarray(qd, dtype=float), np.asarray(u, dtype=float)
+        if q.shape != (7,) or qd.shape != (7,) or u.shape != (6,):
+            raise ValueError(f"q, qd, u must have 7, 7, 6 entries, got shapes {q.shape}, {qd.shape}, {u.shape}")
+        return np.array(self.accelerations_floats(q.tolist(), qd.tolist(), u.tolist()))
+
+    def accelerations_arrays(self, q: np.ndarray, qd: np.ndarray, u: np.ndarray) -> np.ndarray:
+        """Forward dynamics by the array route, the check of ``accelerations``: M by the CRBA and C q' + g by
+        the RNEA (``_crba``, ``_rnea``) on one evaluation of the kinematics, and LAPACK's solve."""
         q = np.asarray(q, dtype=float)
         qd = np.asarray(qd, dtype=float)
         kin = self.link_kinematics(q)

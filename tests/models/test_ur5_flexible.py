@@ -144,8 +144,8 @@ def test_rnea_bias_equals_complex_step_coriolis_and_gravity(model: UR5Flexible) 
 
 
 def test_fast_accelerations_equal_the_generic_route(model: UR5Flexible) -> None:
-    """accelerations (CRBA + RNEA on one kinematics pass) equals MechanicalModel's
-    M^-1 (H u - C q' - forces) with the complex-step C (relative 1e-10)."""
+    """accelerations (the float route) and accelerations_arrays (CRBA + RNEA on one kinematics pass) equal
+    MechanicalModel's M^-1 (H u - C q' - forces) with the complex-step C (relative 1e-10)."""
     rng = np.random.default_rng(9)
     for mdl in (model, UR5Flexible(K=1e11, C=1e4)):
         for _ in range(20):
@@ -153,6 +153,58 @@ def test_fast_accelerations_equal_the_generic_route(model: UR5Flexible) -> None:
             u = rng.uniform(-5.0, 5.0, size=6)
             ref = MechanicalModel.accelerations(mdl, q, qd, u)
             assert_allclose(mdl.accelerations(q, qd, u), ref, rtol=0, atol=1e-10 * np.abs(ref).max())
+            assert_allclose(mdl.accelerations_arrays(q, qd, u), ref, rtol=0, atol=1e-10 * np.abs(ref).max())
+
+
+def _general_model(rng: np.random.Generator) -> UR5Flexible:
+    """A UR5-like arm with random DH twists (not only 0 and +-pi/2), offsets, lengths, centres of mass and
+    cylinders: every term of the float route's frames and inertias is exercised."""
+    return UR5Flexible(d=tuple(rng.uniform(-0.2, 0.2, 6)), a=tuple(rng.uniform(-0.5, 0.5, 6)),
+                       alpha=tuple(rng.uniform(-np.pi, np.pi, 6)), masses=tuple(rng.uniform(0.2, 9.0, 6)),
+                       com=tuple(tuple(rng.uniform(-0.2, 0.2, 3)) for _ in range(6)),
+                       radius=tuple(rng.uniform(0.02, 0.08, 6)), length=tuple(rng.uniform(0.03, 0.5, 6)),
+                       K=1e11, C=1e4)
+
+
+@pytest.mark.parametrize("which", ["default", "case1", "general"])
+def test_float_terms_equal_the_array_route(model: UR5Flexible, which: str) -> None:
+    """link_dynamics_floats's M_L and C_L q' + g equal the CRBA's and the RNEA's arrays (relative 1e-12 of
+    the largest entry) at 50 random states, for the default arm, CASE 1's and an arm of random DH
+    parameters; M_L is exactly symmetric."""
+    rng = np.random.default_rng(11)
+    mdl = {"default": model, "case1": UR5Flexible(K=1e11, C=1e4), "general": _general_model(rng)}[which]
+    for _ in range(N_SAMPLES):
+        q, qd = random_state(rng)
+        M, bias = mdl.link_dynamics_floats(q.tolist(), qd.tolist())
+        kin = mdl.link_kinematics(q)
+        M_ref, bias_ref = mdl._crba(kin), mdl._rnea(kin, qd)
+        assert_allclose(np.array(M), M_ref, rtol=0, atol=1e-12 * np.abs(M_ref).max())
+        assert_allclose(np.array(M), np.array(M).T, rtol=0, atol=0)
+        assert_allclose(np.array(bias), bias_ref, rtol=0, atol=1e-12 * np.abs(bias_ref).max())
+
+
+@pytest.mark.parametrize("which", ["default", "case1", "general"])
+def test_float_accelerations_equal_the_array_route(model: UR5Flexible, which: str) -> None:
+    """accelerations (on floats, Cholesky) equals accelerations_arrays (CRBA, RNEA, LAPACK's LU) to 1e-12
+    relative to the largest entry at 50 random states and inputs; accelerations is accelerations_floats as
+    an array (the closed loop's float route gives the same floats)."""
+    rng = np.random.default_rng(12)
+    mdl = {"default": model, "case1": UR5Flexible(K=1e11, C=1e4), "general": _general_model(rng)}[which]
+    for _ in range(N_SAMPLES):
+        q, qd = random_state(rng)
+        u = rng.uniform(-20.0, 20.0, size=6)
+        ref = mdl.accelerations_arrays(q, qd, u)
+        qdd = mdl.accelerations(q, qd, u)
+        assert_allclose(qdd, ref, rtol=0, atol=1e-12 * np.abs(ref).max())
+        assert qdd.tolist() == mdl.accelerations_floats(q.tolist(), qd.tolist(), u.tolist())
+
+
+def test_accelerations_reject_wrong_shapes(model: UR5Flexible) -> None:
+    """accelerations names the shapes it was given instead of reading past a short vector."""
+    with pytest.raises(ValueError, match="7, 7, 6 entries"):
+        model.accelerations(np.zeros(6), np.zeros(7), np.zeros(6))
+    with pytest.raises(ValueError, match="7, 7, 6 entries"):
+        model.accelerations(np.zeros(7), np.zeros(7), np.zeros(5))
 
 
 def _complex_body_jacobian(model: UR5Flexible, links: np.ndarray) -> np.ndarray:
