@@ -10,6 +10,10 @@
   regularised as ``coulomb[i] tanh(q_i' / friction_velocity)`` so that the ODE stays Lipschitz.
 
 The defaults (no noise, no saturation, no friction) leave the plant exactly the model.
+
+``measured_floats`` and ``applied_floats`` are ``measured`` and ``applied`` on lists of Python floats (the
+closed loop's float route): the same additions of the same noise sample and the same comparisons as
+numpy's ``x + n`` and ``np.clip``, so the same floats (tested, signed zeros included).
 """
 
 from __future__ import annotations
@@ -58,7 +62,9 @@ class PlantEffects:
     friction_velocity: float = 1e-3
     _sat: Optional[np.ndarray] = field(init=False, repr=False, default=None)
     _fc: Optional[np.ndarray] = field(init=False, repr=False, default=None)
-    _table: dict[int, np.ndarray] = field(init=False, repr=False, default_factory=dict)
+    _sat_floats: Optional[tuple[list[float], list[float]]] = field(init=False, repr=False, default=None)
+    #: the noise samples by interval index: as an array and as floats (drawn once, on first use)
+    _table: dict[int, tuple[np.ndarray, list[float]]] = field(init=False, repr=False, default_factory=dict)
 
     def __post_init__(self) -> None:
         if not (np.isfinite(self.noise_std) and self.noise_std >= 0):
@@ -70,6 +76,8 @@ class PlantEffects:
                              f"{self.friction_velocity!r}")
         object.__setattr__(self, "_sat", _vector_or_none("saturation", self.saturation))
         object.__setattr__(self, "_fc", _vector_or_none("coulomb", self.coulomb))
+        if self._sat is not None:
+            object.__setattr__(self, "_sat_floats", ((-self._sat).tolist(), self._sat.tolist()))
 
     @property
     def active(self) -> bool:
@@ -84,21 +92,45 @@ class PlantEffects:
         if self._fc is not None and self._fc.size != n:
             raise ValueError(f"plant.coulomb needs {n} entries (one per coordinate), got {self._fc.tolist()}")
 
+    def _noise(self, t: float, size: int) -> tuple[np.ndarray, list[float]]:
+        """The noise sample of the interval containing t, as an array and as floats."""
+        k = math.floor(t / self.noise_dt + 1e-9)
+        sample = self._table.get(k)
+        if sample is None:
+            rng = np.random.default_rng([int(self.noise_seed), max(k, 0)])
+            drawn = self.noise_std * rng.standard_normal(size)
+            sample = self._table[k] = (drawn, drawn.tolist())
+        return sample
+
     def measured(self, t: float, x: np.ndarray) -> np.ndarray:
         """The state [q, q'] as the controller measures it at time t (noise held over noise_dt)."""
         if self.noise_std == 0:
             return x
-        k = math.floor(t / self.noise_dt + 1e-9)
-        if k not in self._table:
-            rng = np.random.default_rng([int(self.noise_seed), max(k, 0)])
-            self._table[k] = self.noise_std * rng.standard_normal(x.size)
-        return x + self._table[k]
+        return x + self._noise(t, x.size)[0]
+
+    def measured_floats(self, t: float, x: list[float]) -> list[float]:
+        """``measured`` on floats: the same sums, entry by entry."""
+        if self.noise_std == 0:
+            return x
+        return [a + b for a, b in zip(x, self._noise(t, len(x))[1])]
 
     def applied(self, u: np.ndarray) -> np.ndarray:
         """The input that reaches the plant (saturated)."""
         if self._sat is None:
             return u
         return np.clip(u, -self._sat, self._sat)
+
+    def applied_floats(self, u: list[float]) -> list[float]:
+        """``applied`` on floats: numpy's clip, ``min(max(u, lo), hi)`` with its comparisons (max keeps
+        u if u > lo or u is NaN, else lo; min keeps it if it is < hi or NaN, else hi), so that even the
+        signed zeros are numpy's."""
+        if self._sat_floats is None:
+            return u
+        out = []
+        for v, lo, hi in zip(u, *self._sat_floats):
+            v = v if v > lo or v != v else lo
+            out.append(v if v < hi or v != v else hi)
+        return out
 
     @property
     def has_friction(self) -> bool:

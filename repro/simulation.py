@@ -3,11 +3,14 @@
 State x = [q, q', z] (plant coordinates, velocities, controller state). The controller is evaluated once
 per distinct (t, x) (the integrators ask for the input and, under a zero-order hold, for z' at the same
 point), except on the float route: a law and a model written on Python floats (``FloatLaw``,
-``FloatDynamics``; a pure law, no plant effects) are evaluated on the floats of x, converted once, which
-gives the same floats as the array route and costs less than the cache.
+``FloatDynamics``; a pure law; no plant effects but noise and saturation) are evaluated on the floats of
+x, converted once, which gives the same floats as the array route and costs less than the cache.
 
 Optional ``plant`` effects (``repro.plant.PlantEffects``: measurement noise, actuator saturation, Coulomb
 friction) sit between the controller and the model; without them the loop is exactly model + controller.
+The float route applies the noise and the saturation on the floats, in the array route's order (noise on
+[q, q'] before the law, saturation on its input before the model; ``PlantEffects.measured_floats``,
+``applied_floats``); Coulomb friction (a linear solve with M(q)) keeps a loop on the array route.
 The controller's ``sample(t, q, qd, z)`` is given each sample when the integrator asks for the input at a
 sample instant (a sampled differentiator keeps it; a continuous law ignores it).
 """
@@ -34,11 +37,13 @@ class ClosedLoop:
         self.n_x = 2 * self.n + self.n_z
         self.n_u = int(model.m)
         self._last: tuple[float, bytes, ControlOutput] | None = None
-        # the float route of loop_dynamics and dynamics: a law and a model written on floats, nothing in
-        # between, and a law that keeps no samples (evaluate_floats is then a pure function: no cache needed)
+        # the float route of control, loop_dynamics and dynamics: a law and a model written on floats,
+        # nothing in between but noise and saturation, and a law that keeps no samples (evaluate_floats is
+        # then a pure function: no cache needed but the sample's z' for a held input's first stage)
         self.float_route: tuple[FloatLaw, FloatDynamics] | None = None
-        if (self.plant is None and not controller.needs_hold and isinstance(model, FloatDynamics)
-                and isinstance(controller, FloatLaw)):
+        self._sampled: tuple[float, bytes, list[float]] | None = None  # (t, x, z') of the last control
+        if ((self.plant is None or not self.plant.has_friction) and not controller.needs_hold
+                and isinstance(model, FloatDynamics) and isinstance(controller, FloatLaw)):
             self.float_route = (controller, model)
 
     def split(self, x: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
@@ -64,9 +69,22 @@ class ClosedLoop:
         n2 = 2 * self.n
         return np.concatenate([self.plant.measured(t, x[:n2]), x[n2:]])
 
+    def _evaluate_floats(self, law: FloatLaw, t: float, xs: list[float]) -> tuple[list[float], list[float]]:
+        """The float route's (u, z') at (t, x) given as floats, the law fed the measured [q, q']; u
+        before the saturation (as ``_control``'s). The route's callers make t a Python float too (an
+        integrator's times are numpy scalars, whose arithmetic gives the same floats at a higher cost)."""
+        n, n2 = self.n, 2 * self.n
+        seen = xs[:n2] if self.plant is None else self.plant.measured_floats(t, xs[:n2])
+        return law.evaluate_floats(t, seen[:n], seen[n:], xs[n2:])
+
     def control(self, t: float, x: np.ndarray) -> np.ndarray:
         """The controller's input at (t, x) (saturated by the plant, if it saturates)."""
         x = np.asarray(x, dtype=float)
+        if self.float_route is not None:  # a pure law: it keeps no samples (needs_hold is False)
+            t = float(t)
+            u_f, z_dot_f = self._evaluate_floats(self.float_route[0], t, x.tolist())
+            self._sampled = (t, x.tobytes(), z_dot_f)
+            return np.array(u_f if self.plant is None else self.plant.applied_floats(u_f))
         seen = self.measured(t, x)
         self.controller.sample(t, *self.split(seen))
         u = self._control(t, x, seen).u
@@ -77,15 +95,15 @@ class ClosedLoop:
         x = np.asarray(x, dtype=float)
         if self.float_route is not None:
             law, model = self.float_route
-            n, xs = self.n, x.tolist()
+            t, n, xs = float(t), self.n, x.tolist()
             q_f, qd_f = xs[:n], xs[n:2 * n]
             z_dot_f: list[float] = []
             if self.n_z:  # the sampled input's own z' when x is the sample's state (a first stage)
-                last = self._last
+                last = self._sampled
                 if last is not None and last[0] == t and last[1] == x.tobytes():
-                    z_dot_f = last[2].z_dot.tolist()
+                    z_dot_f = last[2]
                 else:
-                    z_dot_f = law.evaluate_floats(t, q_f, qd_f, xs[2 * n:])[1]
+                    z_dot_f = self._evaluate_floats(law, t, xs)[1]
             return np.array(qd_f + model.accelerations_floats(q_f, qd_f, np.asarray(u, dtype=float).tolist())
                             + z_dot_f)
         q, qd, z = self.split(x)
@@ -105,14 +123,16 @@ class ClosedLoop:
         at every evaluation): the same operations on the same operands, so the same floats (tested), without
         the second lookup of the input, the repeated conversions and splits of the two calls. A law and a
         model written on floats (``FloatLaw``, ``FloatDynamics``) are evaluated on the floats of x, converted
-        once."""
+        once (with the plant's noise and saturation on the floats)."""
         x = np.asarray(x, dtype=float)
         n = self.n
         if self.float_route is not None:
             law, model = self.float_route  # a pure law: it keeps no samples (needs_hold is False)
-            xs = x.tolist()
+            t, xs = float(t), x.tolist()
             q_f, qd_f = xs[:n], xs[n:2 * n]
-            u_f, z_dot_f = law.evaluate_floats(t, q_f, qd_f, xs[2 * n:])
+            u_f, z_dot_f = self._evaluate_floats(law, t, xs)
+            if self.plant is not None:
+                u_f = self.plant.applied_floats(u_f)
             return np.array(qd_f + model.accelerations_floats(q_f, qd_f, u_f) + z_dot_f)
         seen = self.measured(t, x)
         self.controller.sample(t, seen[:n], seen[n:2 * n], seen[2 * n:])

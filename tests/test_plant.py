@@ -37,6 +37,33 @@ def test_saturation_and_friction():
     np.testing.assert_allclose(p.friction(np.array([1.0, -1.0, 0.0])), [0.5, -0.5, 0.0], atol=1e-12)
 
 
+def test_the_float_effects_are_the_array_effects_to_the_bit():
+    """``measured_floats`` and ``applied_floats`` (the closed loop's float route) give the floats of
+    ``measured`` and ``applied`` (numpy's sum and clip): the noise at times in and across intervals, drawn
+    first by either route, and the clip at and beyond the limits, at signed zeros (a limit of 0), infinities
+    and NaN."""
+    rng = np.random.default_rng(5)
+    for first in ("arrays", "floats"):
+        p = PlantEffects(noise_std=0.001, noise_seed=4, noise_dt=0.01)
+        for t in (0.0, 0.004, 0.01, 0.0199, 0.02, 0.37, 0.3700000001, 12.345):
+            x = rng.standard_normal(6)
+            floats = p.measured_floats(t, x.tolist()) if first == "floats" else None
+            arrays = p.measured(t, x)
+            floats = p.measured_floats(t, x.tolist()) if floats is None else floats
+            assert np.array(floats).tobytes() == arrays.tobytes()
+    x = [1.0, -2.0]
+    assert PlantEffects().measured_floats(0.3, x) is x
+    values = [0.0, -0.0, 1.0, -1.0, 10.0, -10.0, 10.5, -10.5, 50.0, -50.0, 60.0, np.inf, -np.inf, np.nan]
+    for limits in ([10.0, 50.0], [0.0, 50.0], [0.0, 0.0]):
+        p = PlantEffects(saturation=limits)
+        for a in values:
+            for b in values:
+                u = np.array([a, b])
+                floats = np.array(p.applied_floats(u.tolist()))
+                assert floats.tobytes() == p.applied(u).tobytes(), (limits, a, b)
+    assert PlantEffects().applied_floats(x) is x
+
+
 def test_friction_acts_in_the_plant_only():
     """The closed loop's accelerations lose M^-1 f_c; the controller's input is unchanged."""
     m = RTRobot()
