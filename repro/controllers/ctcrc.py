@@ -199,6 +199,9 @@ class _LawConstants:
     parameters: np.ndarray  # the TRUE p, for the Lyapunov function
 
 
+#: the law's quantities that ``signals`` logs
+_SIGNALS = ("e_s", "e_e", "ed_s", "ed_e", "e_rs", "e_re", "e_ru", "q_ur", "q_ur_dot", "q_ur_ddot", "q_er", "V",
+            "lambda_s")
 _ADAPTATIONS = ("direct", "composite", "none")
 _SCHEDULES = ("constant", "time_varying")
 _DERIVATIVES = ("analytical", "weak", "numerical")
@@ -468,7 +471,7 @@ class AdaptiveCTCRC:
             eps = np.array([0.0, q_er - q1, q_ur - q2])
             V = 0.5 * e_r @ self.model.mass_matrix(np.array(q)) @ e_r + 0.5 * eps @ c.stiffness @ eps
             if adapt:
-                V += 0.5 * float(np.sum((np.array(ph) - c.parameters) ** 2 / self._gam))
+                V += 0.5 * float(((np.array(ph) - c.parameters) ** 2 / self._gam).sum())
             out["V"] = V
         return [u_s, u_u], z_dot, out
 
@@ -719,13 +722,13 @@ class AdaptiveCTCRC:
         return ControlOutput(out["u"], out["z_dot"])
 
     def signals(self, t: float, q: np.ndarray, qd: np.ndarray, z: np.ndarray) -> dict[str, float]:
-        """Joint tracking errors, reference velocity errors, motor reference, estimates, Lyapunov V."""
-        out = self._solve(t, np.asarray(q, float), np.asarray(qd, float), np.asarray(z, float),
-                          lyapunov=True)
-        sig = {key: float(out[key]) for key in ("e_s", "e_e", "ed_s", "ed_e", "e_rs", "e_re", "e_ru",
-                                                "q_ur", "q_ur_dot",
-                                                "q_ur_ddot", "q_er", "V", "lambda_s")}
-        ph = out["p_hat"]
-        sig.update({f"p{i + 1}_hat": float(ph[i]) for i in range(4)})
-        sig["p34_hat"] = float(ph[2] + ph[3])
+        """Joint tracking errors, reference velocity errors, motor reference, estimates, Lyapunov V
+        (``_law`` on the floats of the arrays, as ``_solve``; the estimates are those floats of z)."""
+        zl = np.asarray(z, float).tolist()
+        out = self._law(t, np.asarray(q, float)[:3].tolist(), np.asarray(qd, float)[:3].tolist(), zl, True,
+                        True)[2]
+        sig = {key: float(out[key]) for key in _SIGNALS}
+        ph = zl[1:5]
+        sig.update({"p1_hat": ph[0], "p2_hat": ph[1], "p3_hat": ph[2], "p4_hat": ph[3],
+                    "p34_hat": ph[2] + ph[3]})
         return sig

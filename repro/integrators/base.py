@@ -9,6 +9,7 @@ t_k. A state that stops being finite, or leaves ``bound``, ends the run as ``div
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
 from typing import Callable, Protocol
 
@@ -79,10 +80,11 @@ def sample_times(t0: float, t1: float, dt: float) -> np.ndarray:
 
 
 def state_fault(x: np.ndarray, bound: float) -> str:
-    """Why a state is not acceptable ("" when it is)."""
-    if not np.all(np.isfinite(x)):
+    """Why a state is not acceptable ("" when it is). One reduction: max |x| is NaN or infinite exactly
+    when an entry is (the maximum propagates NaN)."""
+    big = float(np.abs(x).max()) if x.size else 0.0
+    if not math.isfinite(big):
         return "state is not finite"
-    big = float(np.max(np.abs(x))) if x.size else 0.0
     if big > bound:
         return f"state left the bound |x| <= {bound:g} (max |x| = {big:.3g})"
     return ""

@@ -244,6 +244,35 @@ def test_fast_law_equals_the_previous_implementation(case):
     np.testing.assert_allclose(actual, expected, rtol=1e-11, atol=1e-12)
 
 
+@pytest.mark.parametrize("options", [{}, {"adaptation": "composite"}, {"adaptation": "none"},
+                                     {"derivatives": "weak"}, {"lambda_schedule": "time_varying"}])
+def test_signals_are_the_solved_quantities_to_the_bit(options):
+    """``signals`` (``_law`` on the floats of the arrays, the estimates read from z) logs exactly the
+    floats of ``_solve(..., lyapunov=True)``, V included, at random states."""
+    c = AdaptiveCTCRC(RTRobot(), Sinusoid(), **options)
+    rng = np.random.default_rng(3)
+    q0, qd0 = c.desired_state(0.2)
+    z0 = c.initial_state(0.2, q0, qd0)
+    for k in range(20):
+        t = 0.2 + 0.37 * k
+        q, qd = q0 + 0.1 * rng.standard_normal(3), qd0 + 0.1 * rng.standard_normal(3)
+        z = z0 + 0.5 * rng.standard_normal(z0.size)
+        sig, out = c.signals(t, q, qd, z), c._solve(t, q, qd, z, lyapunov=True)
+        for key in ("e_s", "e_e", "ed_s", "ed_e", "e_rs", "e_re", "e_ru", "q_ur", "q_ur_dot", "q_ur_ddot",
+                    "q_er", "V", "lambda_s"):
+            assert sig[key] == float(out[key]) and type(sig[key]) is float, key
+        ph = out["p_hat"]
+        assert [sig[f"p{i + 1}_hat"] for i in range(4)] == [float(v) for v in ph]
+        assert sig["p34_hat"] == float(ph[2] + ph[3])
+        # V (2.12) as np.sum forms it (the law sums by the array's method: the same reduction)
+        e_r = np.array([out["e_rs"], out["e_re"], out["e_ru"]])
+        eps = np.array([0.0, out["q_er"] - q[1], out["q_ur"] - q[2]])
+        V = 0.5 * e_r @ c.model.mass_matrix(q) @ e_r + 0.5 * eps @ c.model.stiffness_matrix() @ eps
+        if c.adaptation != "none":
+            V += 0.5 * float(np.sum((ph - c.model.parameters) ** 2 / np.asarray(c.Gamma, float)))
+        assert sig["V"] == V
+
+
 @pytest.mark.parametrize("adaptation", ["direct", "composite"])
 def test_lyapunov_equality_with_a_parameter_error(adaptation):
     """V(t) - V(0) = -int_0^t (e_r' K_r e_r + [composite] e_p' e_p) dt along a 1.5 s run started with

@@ -10,6 +10,7 @@ from numpy.testing import assert_allclose
 
 from repro.controllers.base import ContinuousLaw, ControlOutput
 from repro.integrators import RK4, AdaptiveRK, Euler, Solution
+from repro.integrators.base import state_fault
 from repro.simulation import ClosedLoop
 
 LOG10 = float(np.log(10.0))
@@ -492,6 +493,19 @@ def test_nan_from_dynamics_is_divergence(kind: Callable[..., object]) -> None:
     # the good samples are the right ones (x' = -x up to t = 0.5)
     good = sol.t <= 0.5 + 1e-12
     assert_allclose(sol.x[good, 0], np.exp(-sol.t[good]), rtol=0.06)
+
+
+@pytest.mark.parametrize("x, fault", [
+    ([1.0, -2.0], ""), ([], ""), ([10.0, -10.0], ""),  # the bound itself is inside
+    ([1.0, np.nan], "not finite"), ([np.nan, 20.0], "not finite"), ([20.0, np.nan], "not finite"),
+    ([np.inf, 1.0], "not finite"), ([1.0, -np.inf], "not finite"), ([np.nan, np.inf], "not finite"),
+    ([1.0, 10.5], "left the bound"), ([-11.0, 1.0], "left the bound"),
+])
+def test_state_fault_names_a_non_finite_state_before_the_bound(x: list[float], fault: str) -> None:
+    """A NaN or infinite entry is "not finite" wherever it sits (also beside an entry beyond the bound);
+    otherwise |x| > bound leaves it; an empty state is acceptable."""
+    message = state_fault(np.array(x, dtype=float), 10.0)
+    assert (fault in message) if fault else message == ""
 
 
 @pytest.mark.parametrize("kind", ALL_KINDS)
