@@ -25,6 +25,10 @@ from typing import Any, Optional
 import numpy as np
 
 
+#: noise intervals drawn at once (1 s at noise_dt = 0.01 s)
+_NOISE_BLOCK = 100
+
+
 def _vector_or_none(name: str, values: Any) -> Optional[np.ndarray]:
     if values is None:
         return None
@@ -93,13 +97,19 @@ class PlantEffects:
             raise ValueError(f"plant.coulomb needs {n} entries (one per coordinate), got {self._fc.tolist()}")
 
     def _noise(self, t: float, size: int) -> tuple[np.ndarray, list[float]]:
-        """The noise sample of the interval containing t, as an array and as floats."""
+        """The noise sample of the interval containing t, as an array and as floats. Interval k's sample
+        is drawn from the generator seeded with [noise_seed, k], whatever the order of the draws; they
+        are drawn ``_NOISE_BLOCK`` intervals at a time (a run visits them in order), which costs less than
+        one generator between two evaluations of the loop."""
         k = math.floor(t / self.noise_dt + 1e-9)
         sample = self._table.get(k)
         if sample is None:
-            rng = np.random.default_rng([int(self.noise_seed), max(k, 0)])
-            drawn = self.noise_std * rng.standard_normal(size)
-            sample = self._table[k] = (drawn, drawn.tolist())
+            for j in range(k, k + _NOISE_BLOCK):
+                if j not in self._table:
+                    rng = np.random.default_rng([int(self.noise_seed), max(j, 0)])
+                    drawn = self.noise_std * rng.standard_normal(size)
+                    self._table[j] = (drawn, drawn.tolist())
+            sample = self._table[k]
         return sample
 
     def measured(self, t: float, x: np.ndarray) -> np.ndarray:

@@ -37,6 +37,17 @@ def test_saturation_and_friction():
     np.testing.assert_allclose(p.friction(np.array([1.0, -1.0, 0.0])), [0.5, -0.5, 0.0], atol=1e-12)
 
 
+def test_interval_k_is_drawn_from_the_generator_seeded_with_seed_and_k_in_any_order():
+    """The noise of interval k is noise_std * default_rng([noise_seed, k]).standard_normal(2n), whichever
+    intervals were asked before (they are drawn in blocks), and [seed, 0] before t = 0."""
+    p = PlantEffects(noise_std=0.002, noise_seed=7, noise_dt=0.01)
+    x = np.zeros(6)
+    for t in (2.505, 0.0, 0.031, 2.519, 2.995, 1.0, 3.011, 2.5, -0.2):
+        k = max(int(np.floor(t / 0.01 + 1e-9)), 0)
+        expected = 0.002 * np.random.default_rng([7, k]).standard_normal(6)
+        assert p.measured(t, x).tobytes() == (x + expected).tobytes(), t
+
+
 def test_the_float_effects_are_the_array_effects_to_the_bit():
     """``measured_floats`` and ``applied_floats`` (the closed loop's float route) give the floats of
     ``measured`` and ``applied`` (numpy's sum and clip): the noise at times in and across intervals, drawn
