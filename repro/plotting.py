@@ -70,7 +70,7 @@ def save_figure(fig: Any, spec: Mapping[str, Any], path: Path) -> None:
     fig.suptitle(spec.get("title", ""), fontsize=10)
     fig.tight_layout()
     # tight_layout leaves a placeholder layout engine behind, for which savefig draws the whole figure once
-    # more before drawing it to the canvas (~a third of a figure's cost); the layout is done, so no engine
+    # more before drawing it to the canvas (a tenth of a figure's CPU); the layout is done: no engine
     fig.set_layout_engine(None)
     write_png(fig, path, dpi=110)
     kept = KEEP_FIGURES.get()
