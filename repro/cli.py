@@ -19,7 +19,7 @@ import sys
 import time
 from dataclasses import dataclass
 from pathlib import Path
-from typing import Mapping
+from typing import Any, Generator, Mapping
 
 import hydra
 import yaml
@@ -241,6 +241,7 @@ def run_all(cfg: DictConfig, task: list[str]) -> int:
         steps = report.writing(plans[i], {k: v.result for k, v in ran.items()},
                                {k: v.source for k, v in ran.items()}, Path(str(cfg.results_dir)),
                                _command(tasks[i]), stores.figures)
+        writing.append(steps)
         order = figure_jobs.longest_first(next(steps))
 
         def then(drawn: list[tuple[bool, list[str]]]) -> None:
@@ -252,8 +253,13 @@ def run_all(cfg: DictConfig, task: list[str]) -> int:
         return FollowUp(tuple(functools.partial(figure_jobs.draw_one, job) for job in order), then)
 
     progress = Progress()
-    if plans:
-        execute_all(plans, stores.results, int(cfg.jobs), progress, _done(progress), report_of)
+    writing: list[Generator[Any, Any, report.Outcome]] = []
+    try:
+        if plans:
+            execute_all(plans, stores.results, int(cfg.jobs), progress, _done(progress), report_of)
+    finally:  # a report cut short (Ctrl-C, a failure) leaves its folder as it was, at once
+        for steps in writing:
+            steps.close()
     progress.clear()
     index = report.write_index(Path(str(cfg.results_dir)), papers())
     _log(f"wrote {index}")
