@@ -7,8 +7,9 @@ Run ``python benchmarks/model_terms.py`` (writes ``benchmarks/model_terms.md`` a
   the least disturbed figure), at 20 random states: ``M`` (CRBA against the centre-of-mass Jacobian
   formula), ``C q' + g`` (RNEA against the Christoffel C from complex-step dM/dq plus g from the Jacobians),
   ``J_b' q'`` (forward recursion against a central difference of J_b with step 1e-6, as aux02 had it),
-  ``accelerations`` (one kinematics pass for CRBA and RNEA against M^-1 (H u - C q' - forces) with the
-  complex-step C) and aux02's ``inner_loop``.
+  ``accelerations`` (CRBA and RNEA on Python floats, link by link, and a Cholesky solve -- the array route's
+  single kinematics pass before that -- against M^-1 (H u - C q' - forces) with the complex-step C) and
+  aux02's ``inner_loop``.
 * Closed loop: wall time of the aux02 runs of penafernandez_dcsv (2 s; CASE 2 with RK4 at 10 ms, CASE 1
   with Radau per sample, as in conf/paper/penafernandez_dcsv.yaml), with each set of routes, and the largest
   difference between the two trajectories.
@@ -152,7 +153,7 @@ def main() -> None:
     routes = {"M": ("centre-of-mass Jacobians", "CRBA"),
               "C q' + g": ("Christoffel C (complex-step dM) + Jacobian g", "RNEA at q'' = 0"),
               "J_b' q'": ("central difference of J_b, step 1e-6", "RNEA forward recursion"),
-              "accelerations": ("M^-1 (H u - C q' - forces), complex-step C", "CRBA + RNEA, one kinematics pass"),
+              "accelerations": ("M^-1 (H u - C q' - forces), complex-step C", "CRBA + RNEA on floats, Cholesky"),
               "inner_loop": ("aux02 (1) with the reference terms", "aux02 (1) with the new terms")}
     for name, r in terms.items():
         lines.append(f"| {name} | {routes[name][0]} | {routes[name][1]} | {r['old_us']:.1f} | {r['new_us']:.1f} "
