@@ -3,25 +3,17 @@ gives, and a report closed before its figures are drawn leaves the folder as it 
 
 from __future__ import annotations
 
-from collections.abc import Iterator
 from pathlib import Path
 
 import pytest
-from hydra import compose, initialize_config_dir
+from hydra import compose
 
 from repro import report
-from repro.cli import CONF_DIR
-from repro.config.schema import register
 from repro.figure_jobs import draw_one
 from repro.plan import Plan, make_plan
 from repro.runner import execute
 
-
-@pytest.fixture(autouse=True)
-def hydra_context() -> Iterator[None]:
-    register()
-    with initialize_config_dir(config_dir=str(CONF_DIR), version_base=None):
-        yield
+pytestmark = pytest.mark.usefixtures("hydra_context")
 
 
 def _plan() -> Plan:

@@ -2,23 +2,15 @@
 
 from __future__ import annotations
 
-from collections.abc import Iterator
 from pathlib import Path
 
 import pytest
-from hydra import compose, initialize_config_dir
+from hydra import compose
 
-from repro.cli import CONF_DIR
-from repro.config.schema import register
 from repro.plan import Plan, make_plan
 from repro.sensitivity import columns, write_sensitivity
 
-
-@pytest.fixture(autouse=True)
-def hydra_context() -> Iterator[None]:
-    register()
-    with initialize_config_dir(config_dir=str(CONF_DIR), version_base=None):
-        yield
+pytestmark = pytest.mark.usefixtures("hydra_context")
 
 
 def _plan() -> Plan:
