@@ -181,8 +181,9 @@ def execute_all(plans: Sequence[Plan], cache: ResultCache | None, jobs: int = 0,
             report = None if progress is None else (lambda rid, t, i=i, run=run: progress(label(i, run), t))
             store(i, run, run_one(run, report))
     with worker_pool(workers) as pool:
-        # a bounded number in flight, so that a follow-up's tasks pass the runs still queued here: the
-        # workers' own queue holds one call each beyond those they compute
+        # at most 2 x workers calls submitted at a time, the rest queued here: the pool hands its workers
+        # calls in the order submitted, so a follow-up's tasks wait behind at most ``workers`` queued runs
+        # (and the workers never wait for this process to submit while it writes a report)
         running: dict[Future[Any], _Task | tuple[int, Run]] = {}
 
         def top_up() -> None:
