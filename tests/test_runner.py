@@ -15,7 +15,7 @@ from repro.cache import ResultCache
 from repro.cli import CONF_DIR
 from repro.config.schema import register
 from repro.plan import Plan, make_plan
-from repro.runner import FollowUp, _Task, _WorkQueue, execute, execute_all
+from repro.runner import FollowUp, _compute, _Task, _WorkQueue, execute, execute_all
 
 _SHORT = {"veldpaus1996": ("experiment=fig3", "sim.duration=0.3"),
           "tenbult1993": ("experiment=fig1", "sim.duration=0.3")}
@@ -134,3 +134,11 @@ def test_workers_never_exceed_the_work() -> None:
     assert jobs_for(0, 1) == 1
     assert jobs_for(3, 0) == 1
     assert 1 <= jobs_for(0, 1000) <= 1000
+
+
+def test_a_follow_ups_tasks_in_this_process_or_in_a_pool_give_the_same_results() -> None:
+    """With one worker for the runs (jobs=1, or a single run), a follow-up's several tasks are computed in
+    this process (jobs=1) or in a pool of their own (jobs=2): the same results, in the order of the tasks."""
+    follow = FollowUp(tuple(functools.partial(_square, k) for k in range(4)), lambda out: None)
+    tasks = [_Task(follow, k) for k in range(4)]
+    assert _compute(tasks, 1) == _compute(tasks, 2) == [0, 1, 4, 9]
