@@ -160,10 +160,11 @@ def _warn(message: str) -> None:
 class ResultCache:
     """Results on disk under ``root/<key[:2]>/<key>/``, plus ``root/index.json``.
 
-    An entry is ``data/result.csv`` (floats at full precision), ``data/result.json`` and a manifest of
-    their sha256 digests, checked on every read: a truncated, altered or planted file makes the entry a
-    miss that says so, and the Result is recomputed and stored again. Entries are built in a temporary
-    folder and renamed into place, with the umask's permissions; an existing valid entry of the same key
+    An entry is ``data/result.npz`` (the columns as NumPy arrays: cached and fresh values agree to the
+    last bit), ``data/result.json`` and a manifest of their sha256 digests, checked on every read: a
+    truncated, altered or planted file makes the entry a miss that says so, and the Result is
+    recomputed and stored again. Entries are built in a temporary folder and renamed into place, with
+    the umask's permissions; an existing valid entry of the same key
     (another writer was first) is success. The cache only ever saves work: a failure to read or write it
     (a read-only or full ``cache_dir``, another user's entry) is a warning on stderr and the run goes on.
     """
@@ -228,12 +229,12 @@ class ResultCache:
 
     def put(self, scope: str, key: CacheKey, result: Result) -> None:
         """Store a Result (failed ones are not stored) and record the key parts for ``scope``; never
-        raises for an I/O failure (a warning on stderr instead)."""
+        raises for an I/O failure or data it cannot hold (a warning on stderr instead)."""
         if result.status == "failed":
             return
         try:
             self._store(key, result)
-        except OSError as exc:
+        except (OSError, ValueError) as exc:  # ValueError: data the format cannot hold (a text column)
             self._warn_once(f"cannot store {scope}", exc)
             return
         self._remember(scope, key)
@@ -247,7 +248,7 @@ class ResultCache:
         try:
             stored = Result("result", result.data, result.scalars, result.status, result.message,
                             result.wall_s, result.sim_s)
-            save_result(stored, tmp, float_format=None)  # full precision: cached == fresh
+            save_result(stored, tmp)  # binary: cached == fresh to the last bit
             write_manifest(tmp)
             self._install(tmp, entry)
         finally:

@@ -16,6 +16,7 @@ import os
 import secrets
 import shutil
 import sys
+import zipfile
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
@@ -92,29 +93,44 @@ def to_json(value: Any, finite_only: bool = True) -> str:
     return json.dumps(_jsonable(value, finite_only), indent=2, sort_keys=False) + "\n"
 
 
-#: how a results folder stores floats (10 significant digits); ``None``: the shortest text that reads back
-#: as the same float (the cache's choice, so that cached and fresh values agree to the last bit)
-RESULTS_FLOAT_FORMAT: str | None = "%.10g"
+def save_result(result: Result, folder: Path) -> None:
+    """Write ``data/<id>.npz`` (every column as a NumPy array of its own dtype: the values to the last bit)
+    and ``data/<id>.json`` (the column names, scalars and status) under ``folder``: the cache's format.
 
-
-def save_result(result: Result, folder: Path, float_format: str | None = RESULTS_FLOAT_FORMAT) -> None:
-    """Write ``data/<id>.csv`` and ``data/<id>.json`` (scalars and status) under ``folder``."""
+    Binary, not CSV: writing the shortest round-trip text of every float of a cold ``paper=all`` (21 M
+    values) took about 35 s of CPU in the process that collects the results, an ``.npz`` well under 1 s.
+    Only numeric and boolean columns are stored (an object column would need pickle, which a reader
+    refuses): ``ValueError`` otherwise."""
     data_dir = folder / "data"
     data_dir.mkdir(parents=True, exist_ok=True)
-    result.data.to_csv(data_dir / f"{result.experiment}.csv", index=False, float_format=float_format)
-    meta = {"experiment": result.experiment, "scalars": result.scalars, **result.summary()}
+    if not result.data.columns.is_unique:
+        raise ValueError(f"{result.experiment}: duplicate column names")
+    arrays = {}
+    for i, name in enumerate(result.data.columns):
+        values = result.data[name].to_numpy()
+        if values.dtype.kind not in "biuf":
+            raise ValueError(f"{result.experiment}: column {name!r} is {values.dtype}, not numeric")
+        arrays[f"c{i}"] = values
+    with open(data_dir / f"{result.experiment}.npz", "wb") as fh:
+        np.savez(fh, **arrays)
+    meta = {"experiment": result.experiment, "columns": [str(c) for c in result.data.columns],
+            "scalars": result.scalars, **result.summary()}
     (data_dir / f"{result.experiment}.json").write_text(to_json(meta, finite_only=False))
 
 
 def load_result(folder: Path, experiment: str) -> Result | None:
-    """Read a stored Result, or None when it is missing or unreadable."""
-    csv, meta = folder / "data" / f"{experiment}.csv", folder / "data" / f"{experiment}.json"
+    """Read a Result stored by :func:`save_result`, or None when it is missing or unreadable."""
+    arrays, meta = folder / "data" / f"{experiment}.npz", folder / "data" / f"{experiment}.json"
     try:
         info = json.loads(meta.read_text())
-        data = pd.read_csv(csv)
-    except (OSError, ValueError, pd.errors.ParserError):
-        return None
-    if not isinstance(info, dict):
+        if not isinstance(info, dict) or not isinstance(info.get("columns"), list):
+            return None
+        names = [str(c) for c in info["columns"]]
+        with np.load(arrays, allow_pickle=False) as stored:
+            if sorted(stored.files) != sorted(f"c{i}" for i in range(len(names))):
+                return None
+            data = pd.DataFrame({name: stored[f"c{i}"] for i, name in enumerate(names)})
+    except (OSError, ValueError, EOFError, zipfile.BadZipFile):
         return None
     return Result(experiment, data, info.get("scalars") or {}, info.get("status", "ok"),
                   info.get("message", ""), float(info.get("wall_s") or 0.0),

@@ -71,17 +71,15 @@ def stored(tmp_path: Path) -> tuple[ResultCache, CacheKey, Path]:
 # --------------------------------------------------------------------------------------------------
 
 
-def test_truncated_result_csv_is_not_served(tmp_path: Path) -> None:
-    """A result.csv cut to half its lines still parses, but its checksum does not match: a miss, and
-    storing again repairs the entry (issue: the half run's claims were reported as pass)."""
+def test_truncated_result_arrays_are_not_served(tmp_path: Path) -> None:
+    """A result.npz cut short is a miss that names its checksum, and storing again repairs the entry
+    (issue: the half run's claims were reported as pass)."""
     cache, key, entry = stored(tmp_path)
-    csv = entry / "data" / "result.csv"
-    lines = csv.read_text().splitlines(keepends=True)
-    csv.write_text("".join(lines[: len(lines) // 2]))
-    assert len(pd.read_csv(csv)) > 0  # still a valid CSV: only the manifest can tell
+    arrays = entry / "data" / "result.npz"
+    arrays.write_bytes(arrays.read_bytes()[: arrays.stat().st_size // 2])
     miss = cache.get("p/fig3", key)
     assert miss.result is None
-    assert miss.reason == "cache entry corrupt: data/result.csv does not match its checksum: recomputed"
+    assert miss.reason == "cache entry corrupt: data/result.npz does not match its checksum: recomputed"
     cache.put("p/fig3", key, sample())
     hit = cache.get("p/fig3", key)
     assert hit.result is not None and len(hit.result.data) == len(sample().data)
@@ -91,7 +89,7 @@ def test_truncated_result_csv_is_not_served(tmp_path: Path) -> None:
     ("flip", "data/result.json does not match its checksum"),
     ("plant", "unexpected file data/planted.csv"),
     ("manifest", "no manifest"),
-    ("missing", "data/result.csv missing"),
+    ("missing", "data/result.npz missing"),
     ("garbled-manifest", "manifest unreadable"),
 ])
 def test_damaged_entries_are_misses_that_say_so(tmp_path: Path, damage: str, reason: str) -> None:
@@ -106,7 +104,7 @@ def test_damaged_entries_are_misses_that_say_so(tmp_path: Path, damage: str, rea
     elif damage == "manifest":
         (entry / cache_mod.MANIFEST).unlink()
     elif damage == "missing":
-        (entry / "data" / "result.csv").unlink()
+        (entry / "data" / "result.npz").unlink()
     else:
         (entry / cache_mod.MANIFEST).write_text("{")
     miss = cache.get("p/fig3", key)
@@ -131,7 +129,7 @@ def test_entries_have_the_umask_permissions(tmp_path: Path) -> None:
     finally:
         os.umask(old)
     modes = {p.relative_to(tmp_path).as_posix(): stat.S_IMODE(p.stat().st_mode)
-             for p in [entry, entry / "data", entry / "data" / "result.csv", entry / cache_mod.MANIFEST,
+             for p in [entry, entry / "data", entry / "data" / "result.npz", entry / cache_mod.MANIFEST,
                        tmp_path / "cache" / "index.json"]}
     assert modes[entry.relative_to(tmp_path).as_posix()] == 0o755, modes
     assert all(m in (0o755, 0o644) for m in modes.values()), modes

@@ -10,6 +10,7 @@ import numpy as np
 import pandas as pd
 import pytest
 from numpy.testing import assert_allclose
+from pandas.testing import assert_frame_equal
 
 from repro.results import AtomicFolder, Result, load_result, save_result, to_json
 
@@ -39,18 +40,16 @@ def leftovers(parent: Path, name: str) -> list[str]:
 
 @pytest.mark.parametrize("status", ["ok", "diverged", "failed"])
 def test_round_trip(tmp_path: Path, status: str) -> None:
-    """Saved and loaded data agree to the stored 10 significant digits; scalars and status survive."""
+    """Saved and loaded data are equal to the last bit, dtypes and column order kept; scalars and
+    status survive."""
     res = sample_result(status)
     save_result(res, tmp_path)
-    assert (tmp_path / "data" / "fig3.csv").is_file()
+    assert (tmp_path / "data" / "fig3.npz").is_file()
     assert (tmp_path / "data" / "fig3.json").is_file()
     back = load_result(tmp_path, "fig3")
     assert back is not None
     assert back.experiment == "fig3"
-    assert list(back.data.columns) == list(res.data.columns)
-    assert len(back.data) == len(res.data)
-    for col in res.data.columns:
-        assert_allclose(back.data[col].to_numpy(), res.data[col].to_numpy(), rtol=1e-9, atol=0)
+    assert_frame_equal(back.data, res.data, check_exact=True)
     assert back.scalars == {"period": 2.0, "n": 3, "mu": [1.0, 0.5], "name": "floquet",
                             "np_float": 0.25, "np_int": 4, "flag": True}
     assert back.status == status
@@ -58,6 +57,32 @@ def test_round_trip(tmp_path: Path, status: str) -> None:
     assert back.message == res.message
     assert_allclose(back.wall_s, 1.2345, rtol=0, atol=1e-3)  # stored rounded to ms
     assert_allclose(back.sim_s, 1.99, rtol=0, atol=1e-6)
+
+
+def test_round_trip_keeps_integer_boolean_and_non_finite_columns(tmp_path: Path) -> None:
+    """An integer and a boolean column come back as such, NaN and infinities as themselves, an empty
+    frame as an empty frame."""
+    data = pd.DataFrame({"t": [0.0, 0.5, 1.0], "k": np.array([1, 2, 3], dtype=np.int64),
+                         "on": [True, False, True], "x": [np.nan, np.inf, -0.0]})
+    save_result(Result("e", data), tmp_path)
+    back = load_result(tmp_path, "e")
+    assert back is not None
+    assert_frame_equal(back.data, data, check_exact=True)
+    assert np.signbit(back.data["x"].iloc[2])
+    save_result(Result("none", pd.DataFrame()), tmp_path)
+    empty = load_result(tmp_path, "none")
+    assert empty is not None and empty.data.empty
+
+
+@pytest.mark.parametrize("data, message", [
+    pytest.param(pd.DataFrame({"t": [0.0], "label": ["a"]}), "column 'label' is object, not numeric", id="text"),
+    pytest.param(pd.DataFrame([[0.0, 1.0]], columns=["t", "t"]), "duplicate column names", id="duplicate"),
+])
+def test_save_refuses_what_the_format_cannot_hold(tmp_path: Path, data: pd.DataFrame, message: str) -> None:
+    """A text column (it would need pickle) or two columns of one name: ValueError, nothing written."""
+    with pytest.raises(ValueError, match=message):
+        save_result(Result("e", data), tmp_path)
+    assert not (tmp_path / "data" / "e.json").exists()
 
 
 def test_round_trip_non_finite_scalars_read_back_as_the_same_floats(tmp_path: Path) -> None:
@@ -78,15 +103,15 @@ def test_load_missing(tmp_path: Path) -> None:
     assert load_result(tmp_path, "fig3") is None
 
 
-def test_load_missing_csv(tmp_path: Path) -> None:
-    """A metadata file without its CSV: None."""
+def test_load_missing_arrays(tmp_path: Path) -> None:
+    """A metadata file without its arrays: None."""
     save_result(sample_result(), tmp_path)
-    (tmp_path / "data" / "fig3.csv").unlink()
+    (tmp_path / "data" / "fig3.npz").unlink()
     assert load_result(tmp_path, "fig3") is None
 
 
 def test_load_missing_json(tmp_path: Path) -> None:
-    """A CSV without its metadata file: None."""
+    """Arrays without their metadata file: None."""
     save_result(sample_result(), tmp_path)
     (tmp_path / "data" / "fig3.json").unlink()
     assert load_result(tmp_path, "fig3") is None
@@ -108,18 +133,30 @@ def test_load_corrupt_json(tmp_path: Path, text: str | bytes) -> None:
     assert load_result(tmp_path, "fig3") is None
 
 
-@pytest.mark.parametrize("text", ["null", "[1, 2]", "3"])
-def test_load_json_not_an_object(tmp_path: Path, text: str) -> None:
-    """A metadata file that is valid JSON but not an object is corrupt: None."""
+@pytest.mark.parametrize("text", ["null", "[1, 2]", "3", '{"experiment": "fig3"}',
+                                  '{"columns": ["t", "x"]}'])
+def test_load_json_not_a_result(tmp_path: Path, text: str) -> None:
+    """A metadata file that is valid JSON but not an object, or names no columns or other columns than
+    the arrays hold: None."""
     save_result(sample_result(), tmp_path)
     (tmp_path / "data" / "fig3.json").write_text(text)
     assert load_result(tmp_path, "fig3") is None
 
 
-def test_load_corrupt_csv(tmp_path: Path) -> None:
-    """An empty CSV (interrupted write): None."""
+@pytest.mark.parametrize("content", [b"", b"PK\x03\x04 cut short", b"not a zip file at all"])
+def test_load_corrupt_arrays(tmp_path: Path, content: bytes) -> None:
+    """An empty, cut or foreign arrays file (an interrupted write): None."""
     save_result(sample_result(), tmp_path)
-    (tmp_path / "data" / "fig3.csv").write_text("")
+    (tmp_path / "data" / "fig3.npz").write_bytes(content)
+    assert load_result(tmp_path, "fig3") is None
+
+
+def test_load_refuses_pickled_arrays(tmp_path: Path) -> None:
+    """An arrays file holding a pickled object is not unpickled: None."""
+    save_result(sample_result(), tmp_path)
+    columns = json.loads((tmp_path / "data" / "fig3.json").read_text())["columns"]
+    with open(tmp_path / "data" / "fig3.npz", "wb") as fh:
+        np.savez(fh, **{f"c{i}": np.array([object()] * 2, dtype=object) for i in range(len(columns))})
     assert load_result(tmp_path, "fig3") is None
 
 
