@@ -339,8 +339,12 @@
   kind: reproduction
   controls:
     - id: rigid_arm
-      overrides: [model.EI=1.0e4]
-      why: "a (nearly) rigid arm, EI 1000 times Table 1's: the flexibility the paper studies switched off"
+      overrides: [model.EI=1.0e4, integrator.method=Radau]
+      why: >-
+        a (nearly) rigid arm, EI 1000 times Table 1's: the flexibility the paper studies switched off.
+        Integrated with Radau: LSODA at the paper's rtol 1e-6 leaves errors of 2e-6 rad at its own noise
+        (6e-6, 5e-6; 24572 Jacobians in 4 s), Radau agrees with itself at 1000 x tighter tolerances to 0.1 %
+        (NOTES.md, "Negative controls")
     - id: collocated_output
       overrides: [controller.alpha1=0.0, controller.alpha2=0.0]
       why: "the naive collocated output y = q_r (alpha = 0), the simpler design the paper improves on"
@@ -358,8 +362,8 @@
   kind: reproduction
   controls:
     - id: rigid_arm
-      overrides: [model.EI=1.0e4]
-      why: "a (nearly) rigid arm, EI 1000 times Table 1's"
+      overrides: [model.EI=1.0e4, integrator.method=Radau]
+      why: "a (nearly) rigid arm, EI 1000 times Table 1's (integrated with Radau, as for e_r1_bound)"
     - id: collocated_output
       overrides: [controller.alpha1=0.0, controller.alpha2=0.0]
       why: "the naive collocated output y = q_r (alpha = 0)"

@@ -110,3 +110,21 @@ def test_sector_experiment(hydra_context: None) -> None:
     assert_allclose(s["small_gain_margin"], s["inv_hinf_G"] / s["k_paper"], rtol=1e-12)
     assert_allclose(s["small_gain_margin"], 1.0 / 0.015885, rtol=2e-3)  # regression
     assert sector_analysis(paper_cfg("model.zeta=[0.0,0.0]"), "sector").scalars["small_gain_margin"] == 0.0
+
+
+@pytest.mark.slow
+def test_rigid_arm_control_is_converged_under_radau(hydra_context: None) -> None:
+    """The rigid_arm control (EI = 1e4) of e_r1_bound / e_r2_bound is integrated with Radau: at the paper's
+    tolerances its largest joint errors agree with a 1000 x tighter integration to 1 %, so the value the
+    control reports is the arm's, not the solver's (LSODA at rtol 1e-6 reports 3.6 x and 28 x the
+    converged e_r1, e_r2: its own noise; NOTES.md, "Negative controls"). The whole 4 s run (e_r2, 2e-7 rad,
+    agrees to 2.5 % only over its first 1.5 s)."""
+    from repro.experiments import simulate
+
+    rigid = ("model.EI=1.0e4", "integrator.method=Radau")
+    paper = simulate(paper_cfg(*rigid), "fig8")
+    tight = simulate(paper_cfg(*rigid, "integrator.rtol=1e-9", "integrator.atol=1e-12"), "fig8")
+    assert paper.status == tight.status == "ok"
+    for signal in ("e_r1", "e_r2"):
+        assert_allclose(paper.data[signal].abs().max(), tight.data[signal].abs().max(), rtol=1e-2)
+    assert tight.data["e_r1"].abs().max() < 1e-5  # far below the claim's range [5e-4, 5e-3]: fails
