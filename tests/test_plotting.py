@@ -44,6 +44,33 @@ def test_flat_data_get_their_own_scale_and_a_note() -> None:
     assert len(notes) == 1 and "[-40, 40]" in notes[0]
 
 
+def test_palette_keeps_every_colour_close_to_the_drawing() -> None:
+    """The palette image of a drawing with many colours (antialiased lines of the ten default colours, a
+    colour map, text; 4507 colours): every pixel within 64 of 255 of the drawing in each channel (50
+    here; median cut: 70), the mean within 5 (1.95), and a plot's white and black kept within 2."""
+    import matplotlib.pyplot as plt
+    from PIL import Image
+
+    from repro.plotting import palette_png
+
+    fig, (ax, bx) = plt.subplots(1, 2, figsize=(8.0, 3.5))
+    t = np.linspace(0.0, 10.0, 2000)
+    for k in range(10):
+        ax.plot(t, np.sin(t + 0.3 * k) + 0.1 * k, label=f"line {k}")
+    ax.legend(fontsize=6)
+    bx.imshow(np.outer(np.linspace(0.0, 1.0, 64), np.linspace(1.0, 0.0, 64)), cmap="viridis")
+    fig.canvas.draw()
+    rgb = np.asarray(fig.canvas.buffer_rgba())[..., :3]
+    plt.close(fig)
+    drawn = Image.fromarray(np.ascontiguousarray(rgb))
+    back = np.asarray(palette_png(drawn).convert("RGB"), dtype=int)
+    error = np.abs(back - rgb.astype(int)).max(axis=2)
+    assert len(drawn.getcolors(1 << 24)) > 1000  # the case needs a palette to lose something
+    assert error.max() <= 64 and error.mean() <= 5.0
+    white, black = (rgb == 255).all(axis=2), (rgb == 0).all(axis=2)
+    assert error[white].max() <= 2 and (not black.any() or error[black].max() <= 2)
+
+
 @pytest.mark.parametrize("size, dpi", [((6.4, 4.8), 110), ((7.3, 5.15), 110), ((15.98, 9.21), 100), ((8.33, 6.1), 100)])
 def test_png_is_a_deterministic_palette_image_of_the_drawing(tmp_path, size, dpi) -> None:  # noqa: ANN001
     """write_png gives the same bytes for the same drawing, at most 256 colours, and the bytes of
@@ -52,7 +79,7 @@ def test_png_is_a_deterministic_palette_image_of_the_drawing(tmp_path, size, dpi
     import matplotlib.pyplot as plt
     from PIL import Image
 
-    from repro.plotting import write_png
+    from repro.plotting import PNG_COMPRESS_LEVEL, palette_png, write_png
 
     fig, ax = plt.subplots(figsize=size)
     ax.plot([0.0, 1.0, 2.0], [0.0, 1.0, 0.0], label="a")
@@ -62,7 +89,7 @@ def test_png_is_a_deterministic_palette_image_of_the_drawing(tmp_path, size, dpi
     fig.savefig(tmp_path / "full.png", dpi=dpi)
     plt.close(fig)
     with Image.open(tmp_path / "full.png") as full:
-        full.convert("RGB").quantize(256).save(tmp_path / "c.png", format="PNG", optimize=True)
+        palette_png(full.convert("RGB")).save(tmp_path / "c.png", format="PNG", compress_level=PNG_COMPRESS_LEVEL)
     a = (tmp_path / "a.png").read_bytes()
     assert a == (tmp_path / "b.png").read_bytes() == (tmp_path / "c.png").read_bytes()
     with Image.open(tmp_path / "a.png") as image:
