@@ -104,6 +104,8 @@ class Lookup:
     reason: str
 
 
+#: at most this long between two writes of index.json by one process [s]
+FLUSH_S = 1.0
 MANIFEST = "manifest.json"  # in each entry: the sha256 of every other file of the entry
 _STALE_TMP_S = 3600.0  # a cache writer's temporary folder older than this was left by a killed run
 
@@ -173,6 +175,8 @@ class ResultCache:
         self.root = Path(root)
         self._warned: set[str] = set()
         self._seen: dict[str, Any] | None = None  # index.json as this process last read or wrote it
+        self._pending: dict[str, dict[str, str]] = {}  # records not yet in index.json (:meth:`flush`)
+        self._flushed = time.monotonic()
 
     def _warn_once(self, what: str, exc: BaseException) -> None:
         if what not in self._warned:
@@ -220,7 +224,7 @@ class ResultCache:
                 self._remember(scope, key)
                 return Lookup(res, f"cached (key {key.value[:12]})")
             return Lookup(None, f"cache entry corrupt: {problem}: recomputed")
-        last = self._index().get(scope)
+        last = self._pending.get(scope) or self._index().get(scope)
         if not last:
             return Lookup(None, "no cache entry (first run)")
         changed = [part for part in ("config", "code", "dependencies") if last.get(part) != getattr(key, part)]
@@ -288,17 +292,30 @@ class ResultCache:
 
     def _remember(self, scope: str, key: CacheKey) -> None:
         """Record the key parts of ``scope``'s latest run (on hits too, so a later miss says what
-        changed since the Result in use); a failure is a warning."""
+        changed since the Result in use). Records are written to index.json in batches, at least every
+        :data:`FLUSH_S` seconds and by :meth:`flush` (``repro.runner.execute_all`` calls it when it
+        returns): a run of a thousand Results rewrote the whole index a thousand times (5 s)."""
         parts = {"config": key.config, "code": key.code, "dependencies": key.dependencies}
         if self._seen is None:
             self._seen = self._index()  # read once: a warm run has ~1000 hits
         if self._seen.get(scope) == parts:
             return
+        self._seen[scope] = parts
+        self._pending[scope] = parts
+        if time.monotonic() - self._flushed >= FLUSH_S:
+            self.flush()
+
+    def flush(self) -> None:
+        """Write the records not yet in index.json, merged under its lock with what other writers put
+        there; a failure is a warning (the index only names what changed on a later miss)."""
+        self._flushed = time.monotonic()
+        if not self._pending:
+            return
         try:
             self.root.mkdir(parents=True, exist_ok=True)
             with FileLock(self.root / ".index.lock"):
                 index = self._index()
-                index[scope] = parts
+                index.update(self._pending)
                 self._seen = index
                 name = self.root / f".index-{os.getpid()}-{secrets.token_hex(4)}"
                 try:
@@ -310,3 +327,4 @@ class ResultCache:
                         name.unlink()
         except OSError as exc:
             self._warn_once("cannot update index.json", exc)
+        self._pending.clear()

@@ -110,6 +110,17 @@ def execute_all(plans: Sequence[Plan], cache: ResultCache | None, jobs: int = 0,
     runs still queued, while the workers go on with the other plans' runs; its ``then`` is called when
     they are done. Everything has run, follow-ups included, when this function returns. With one worker
     (``jobs=1``, or a single run) the runs and the tasks are computed in this process, in turn."""
+    try:
+        return _execute_all(plans, cache, jobs, progress, done, plan_finished)
+    finally:  # the cache's index records, however this ends (a failure, Ctrl-C)
+        if cache is not None:
+            cache.flush()
+
+
+def _execute_all(plans: Sequence[Plan], cache: ResultCache | None, jobs: int,
+                 progress: ProgressFn | None, done: DoneFn | None,
+                 plan_finished: PlanFinishedFn | None) -> list[dict[str, Ran]]:
+    """:func:`execute_all`'s work."""
     outs: list[dict[str, Ran]] = [{} for _ in plans]
     many = len(plans) > 1
 

@@ -78,3 +78,28 @@ def test_failed_results_are_not_stored(tmp_path: Path) -> None:
 def test_code_digest_covers_the_package() -> None:
     """The code digest is a stable hex digest of the package's sources."""
     assert code_digest() == code_digest() and len(code_digest()) == 64
+
+
+def test_index_records_are_written_in_batches_and_merged_with_other_writers(tmp_path: Path,
+                                                                           monkeypatch) -> None:  # noqa: ANN001
+    """Within FLUSH_S a record waits in the process (its own misses already see it); flush() writes it,
+    merged under the lock with another writer's; with FLUSH_S = 0 every record is written at once."""
+    import json
+
+    import repro.cache as cache_mod
+
+    a, b = ResultCache(tmp_path), ResultCache(tmp_path)
+    key = CacheKey.of("fig3", CONFIG, VERSIONS, code="c1")
+    a.put("p/fig3", key, result())
+    b.put("p/fig4", CacheKey.of("fig4", CONFIG, VERSIONS, code="c1"), result())
+    assert not (tmp_path / "index.json").exists()
+    moved = CacheKey.of("fig3", CONFIG, VERSIONS, code="c2")
+    (tmp_path / key.value[:2] / key.value).rename(tmp_path / "gone")  # the entry lost: a miss
+    assert a.get("p/fig3", moved).reason == "computed: code changed"  # its own record, not yet written
+    a.flush()
+    b.flush()
+    assert set(json.loads((tmp_path / "index.json").read_text())) == {"p/fig3", "p/fig4"}
+    monkeypatch.setattr(cache_mod, "FLUSH_S", 0.0)
+    c = ResultCache(tmp_path)
+    c.put("p/fig5", CacheKey.of("fig5", CONFIG, VERSIONS, code="c1"), result())
+    assert set(json.loads((tmp_path / "index.json").read_text())) == {"p/fig3", "p/fig4", "p/fig5"}

@@ -125,7 +125,8 @@ def test_entries_have_the_umask_permissions(tmp_path: Path) -> None:
     were 0700/0600, so a shared cache_dir was not shared)."""
     old = os.umask(0o022)
     try:
-        _, _, entry = stored(tmp_path)
+        cache, _, entry = stored(tmp_path)
+        cache.flush()  # the index records are written in batches
     finally:
         os.umask(old)
     modes = {p.relative_to(tmp_path).as_posix(): stat.S_IMODE(p.stat().st_mode)

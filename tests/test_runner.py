@@ -3,6 +3,7 @@ process (bit for bit), and a content address shared by runs is computed once."""
 
 from __future__ import annotations
 
+import dataclasses
 import functools
 from collections.abc import Iterator
 from pathlib import Path
@@ -51,6 +52,17 @@ def test_one_pool_for_several_papers_equals_each_alone(tmp_path: Path) -> None:
         assert all(v.source.startswith("cached") for v in b.values())
         for rid in a:
             pd.testing.assert_frame_equal(a[rid].result.data, b[rid].result.data, check_exact=True)
+
+
+def test_the_cache_index_is_written_when_the_runs_end(tmp_path: Path) -> None:
+    """execute_all writes the cache's index records when it returns (they are written in batches), so a
+    later process's miss names what changed."""
+    plan = _plan("veldpaus1996")
+    execute_all([plan], ResultCache(tmp_path / "cache"), jobs=1)
+    later = ResultCache(tmp_path / "cache")
+    run = plan.compute[0]
+    changed = dataclasses.replace(run.cache_key(), code="other")
+    assert later.get(f"veldpaus1996/{run.id}", changed).reason == "computed: code changed"
 
 
 def _square(x: int) -> int:
