@@ -104,7 +104,7 @@ class Lookup:
     reason: str
 
 
-#: at most this long between two writes of index.json by one process [s]
+#: the least time between two writes of index.json by one process, but for ``flush()`` [s]
 FLUSH_S = 1.0
 MANIFEST = "manifest.json"  # in each entry: the sha256 of every other file of the entry
 _STALE_TMP_S = 3600.0  # a cache writer's temporary folder older than this was left by a killed run
@@ -292,9 +292,10 @@ class ResultCache:
 
     def _remember(self, scope: str, key: CacheKey) -> None:
         """Record the key parts of ``scope``'s latest run (on hits too, so a later miss says what
-        changed since the Result in use). Records are written to index.json in batches, at least every
-        :data:`FLUSH_S` seconds and by :meth:`flush` (``repro.runner.execute_all`` calls it when it
-        returns): a run of a thousand Results rewrote the whole index a thousand times (5 s)."""
+        changed since the Result in use). Records are written to index.json in batches: with a record
+        that comes :data:`FLUSH_S` or more after the last write, and by :meth:`flush`
+        (``repro.runner.execute_all`` calls it when it returns); a run of a thousand Results had rewritten
+        the whole index a thousand times (5 s)."""
         parts = {"config": key.config, "code": key.code, "dependencies": key.dependencies}
         if self._seen is None:
             self._seen = self._index()  # read once: a warm run has ~1000 hits

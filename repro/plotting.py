@@ -46,6 +46,10 @@ def pyplot() -> ModuleType:
 KEEP_FIGURES: ContextVar[dict[str, Any] | None] = ContextVar("KEEP_FIGURES", default=None)
 
 
+#: zlib's level for the figures' PNGs (6, its default: level 9 takes 8 x the time for 10 % less)
+PNG_COMPRESS_LEVEL = 6
+
+
 def write_png(fig: Any, path: Path, dpi: int = 110) -> None:
     """Write ``fig`` as a PNG of at most 256 colours (line plots lose nothing visible; the committed
     figures are a third of the size of matplotlib's true-colour PNGs). Deterministic: the same drawing
@@ -65,10 +69,6 @@ def write_png(fig: Any, path: Path, dpi: int = 110) -> None:
         raise RuntimeError(f"{path.name}: {len(buffer.getbuffer())} bytes of RGBA for a {width} x {height} canvas")
     image = Image.frombuffer("RGBA", (width, height), buffer.getbuffer(), "raw", "RGBA", 0, 1)
     palette_png(image.convert("RGB")).save(path, format="PNG", compress_level=PNG_COMPRESS_LEVEL)
-
-
-#: zlib's level for the figures' PNGs (6, its default: level 9 takes 8 x the time for 10 % less)
-PNG_COMPRESS_LEVEL = 6
 
 
 def palette_png(image: Any) -> Any:

@@ -98,11 +98,9 @@ def save_result(result: Result, folder: Path) -> None:
     and ``data/<id>.json`` (the column names, scalars and status) under ``folder``: the cache's format.
 
     Binary, not CSV: writing the shortest round-trip text of every float of a cold ``paper=all`` (21 M
-    values) took about 35 s of CPU in the process that collects the results, an ``.npz`` well under 1 s.
+    values) took about 40 s of CPU in the process that collects the results, an ``.npz`` well under 1 s.
     Only numeric and boolean columns are stored (an object column would need pickle, which a reader
-    refuses): ``ValueError`` otherwise."""
-    data_dir = folder / "data"
-    data_dir.mkdir(parents=True, exist_ok=True)
+    refuses): ``ValueError`` otherwise, before anything is written."""
     if not result.data.columns.is_unique:
         raise ValueError(f"{result.experiment}: duplicate column names")
     arrays = {}
@@ -111,6 +109,8 @@ def save_result(result: Result, folder: Path) -> None:
         if values.dtype.kind not in "biuf":
             raise ValueError(f"{result.experiment}: column {name!r} is {values.dtype}, not numeric")
         arrays[f"c{i}"] = values
+    data_dir = folder / "data"
+    data_dir.mkdir(parents=True, exist_ok=True)
     with open(data_dir / f"{result.experiment}.npz", "wb") as fh:
         np.savez(fh, **arrays)
     meta = {"experiment": result.experiment, "columns": [str(c) for c in result.data.columns],
