@@ -46,8 +46,9 @@ def test_flat_data_get_their_own_scale_and_a_note() -> None:
 
 def test_palette_keeps_every_colour_close_to_the_drawing() -> None:
     """The palette image of a drawing with many colours (antialiased lines of the ten default colours, a
-    colour map, text; 4507 colours): every pixel within 64 of 255 of the drawing in each channel (50
-    here; median cut: 70), the mean within 5 (1.95), and a plot's white and black kept within 2."""
+    colour map, text; 4507 colours): no pixel further from the drawing than under median cut, the route
+    it replaced (50 against 70 of 255 here), the mean within 5 (1.95), and a plot's white and black kept
+    within 2."""
     import matplotlib.pyplot as plt
     from PIL import Image
 
@@ -66,7 +67,8 @@ def test_palette_keeps_every_colour_close_to_the_drawing() -> None:
     back = np.asarray(palette_png(drawn).convert("RGB"), dtype=int)
     error = np.abs(back - rgb.astype(int)).max(axis=2)
     assert len(drawn.getcolors(1 << 24)) > 1000  # the case needs a palette to lose something
-    assert error.max() <= 64 and error.mean() <= 5.0
+    median_cut = np.abs(np.asarray(drawn.quantize(256).convert("RGB"), dtype=int) - rgb.astype(int)).max(axis=2)
+    assert error.max() <= median_cut.max() and error.mean() <= 5.0
     white, black = (rgb == 255).all(axis=2), (rgb == 0).all(axis=2)
     assert error[white].max() <= 2 and (not black.any() or error[black].max() <= 2)
 

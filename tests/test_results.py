@@ -82,7 +82,7 @@ def test_save_refuses_what_the_format_cannot_hold(tmp_path: Path, data: pd.DataF
     """A text column (it would need pickle) or two columns of one name: ValueError, nothing written."""
     with pytest.raises(ValueError, match=message):
         save_result(Result("e", data), tmp_path)
-    assert not (tmp_path / "data" / "e.json").exists()
+    assert not (tmp_path / "data").exists()
 
 
 def test_round_trip_non_finite_scalars_read_back_as_the_same_floats(tmp_path: Path) -> None:
