@@ -19,7 +19,7 @@ import pandas as pd
 from hydra.utils import instantiate
 from omegaconf import DictConfig
 
-from repro.controllers.base import Controller
+from repro.controllers.base import BatchedSignals, Controller
 from repro.integrators.base import Integrator, ProgressFn, Solution
 from repro.models.base import EndEffectorCoordinates, Model
 from repro.plant import PlantEffects
@@ -120,7 +120,10 @@ def prepare(cfg: DictConfig) -> Prepared:
 
 
 def signals_frame(loop: ClosedLoop, trajectory: Trajectory, sol: Solution) -> pd.DataFrame:
-    """The logged time series of a run: states, inputs, outputs, desired outputs, errors, signals."""
+    """The logged time series of a run: states, inputs, outputs, desired outputs, errors, signals.
+
+    Built column by column (the values of a frame built row by row, dtypes included: tested); the
+    controller's signals in one call where it has them as arrays (``BatchedSignals``)."""
     n, model, controller = loop.n, loop.model, loop.controller
     cols: dict[str, Any] = {"t": sol.t}
     for i in range(n):
@@ -131,18 +134,35 @@ def signals_frame(loop: ClosedLoop, trajectory: Trajectory, sol: Solution) -> pd
     for i in range(loop.n_u):
         cols[f"u{i + 1}"] = sol.u[:, i]
     names = list(model.output_names)
-    rows = []
-    for t, x in zip(sol.t, sol.x):
-        q, qd, z = loop.split(x)
-        y = model.output(q)
-        y_d = trajectory(t)[0]
-        row = {nm: float(v) for nm, v in zip(names, y)}
-        row.update({f"{nm}_d": float(v) for nm, v in zip(names, y_d)})
-        row.update({f"e_{nm}": float(vd - v) for nm, v, vd in zip(names, y, y_d)})
-        row.update(model.signals(q, qd))
-        row.update(controller.signals(t, q, qd, z))
-        rows.append(row)
-    return pd.concat([pd.DataFrame(cols), pd.DataFrame(rows, index=range(len(sol.t)))], axis=1)
+    samples = [loop.split(x) for x in sol.x]
+    shape = (len(sol.t), len(names))
+    y = np.array([model.output(q) for q, _, _ in samples], dtype=float).reshape(shape)
+    y_d = np.array([trajectory(t)[0] for t in sol.t], dtype=float).reshape(shape)
+    signals: dict[str, Any] = {}
+    for j, nm in enumerate(names):
+        signals[nm] = y[:, j]
+    for j, nm in enumerate(names):
+        signals[f"{nm}_d"] = y_d[:, j]
+    for j, nm in enumerate(names):
+        signals[f"e_{nm}"] = y_d[:, j] - y[:, j]
+    signals.update(_columns([model.signals(q, qd) for q, qd, _ in samples]))
+    if isinstance(controller, BatchedSignals):
+        signals.update(controller.signals_batch(sol.t, sol.x[:, :n], sol.x[:, n:2 * n], sol.x[:, 2 * n:]))
+    else:
+        signals.update(_columns([controller.signals(t, q, qd, z) for t, (q, qd, z) in zip(sol.t, samples)]))
+    return pd.concat([pd.DataFrame(cols), pd.DataFrame(signals, index=range(len(sol.t)))], axis=1)
+
+
+def _columns(rows: list[dict[str, Any]]) -> dict[str, Any]:
+    """Per-sample dicts of named scalars as columns (pandas' inference of a frame built from the rows;
+    rows that do not all carry the same names are left to pandas, which fills the gaps)."""
+    if not rows:
+        return {}
+    names = list(rows[0])
+    if any(list(row) != names for row in rows):
+        frame = pd.DataFrame(rows)
+        return {str(c): frame[c].to_numpy() for c in frame.columns}
+    return {nm: pd.Series([row[nm] for row in rows]).to_numpy() for nm in names}
 
 
 #: a paper's own signals of a closed-loop run: (loop, trajectory, solution) -> (columns, scalars)

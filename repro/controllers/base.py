@@ -64,6 +64,17 @@ class BatchedLaw(Protocol):
         """The inputs at the states (m, n), (m, n_u)."""
 
 
+@runtime_checkable
+class BatchedSignals(Protocol):
+    """A controller that gives its logged signals at every sample of a run in one call, on arrays (the
+    per-sample ``signals`` cost more than some runs' integration)."""
+
+    def signals_batch(self, t: np.ndarray, q: np.ndarray, qd: np.ndarray,
+                      z: np.ndarray) -> dict[str, np.ndarray]:
+        """``signals`` at the samples ``t`` (N,) with the states q, q' (N, n) and z (N, n_z): the same names,
+        one array (N,) each, equal to ``signals`` sample by sample."""
+
+
 class ContinuousLaw:
     """Mixin of the laws that need no sampling: ``needs_hold`` False, ``sample`` ignores samples."""
 

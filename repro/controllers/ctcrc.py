@@ -195,8 +195,18 @@ class _LawConstants:
     composite: bool
     integral: bool
     lambda_fixed: tuple[Coefficients, Coefficients]  # Lambda of the constant schedule, or (3.5) after t_max
-    stiffness: np.ndarray  # the model's K (3 x 3), for the Lyapunov function
-    parameters: np.ndarray  # the TRUE p, for the Lyapunov function
+
+
+@dataclass(frozen=True)
+class _TimeTerms:
+    """What the law reads that depends on t alone, at every sample of a run (``signals_batch``): the rows
+    of the desired motion (``Sinusoid.joint_rows``), the coefficients of Lambda_s, Lambda_e and the held
+    q_ur', q_ur'' of numerical differentiation, each entry an array over the samples."""
+
+    jd: list[list[np.ndarray]]
+    Ls: tuple[np.ndarray, ...]
+    Le: tuple[np.ndarray, ...]
+    held: tuple[np.ndarray, np.ndarray]
 
 
 #: the law's quantities that ``signals`` logs
@@ -323,7 +333,7 @@ class AdaptiveCTCRC:
             float(mdl.k), *(float(v) for v in self._kr), *(float(v) for v in self._gam),
             self.adaptation != "none", self.adaptation == "composite", self.elastic_reference == "integral",
             ((float(lam[0]), 0.0, 0.0, 0.0), (float(lam[1]), 0.0, 0.0, 0.0)),
-            mdl.stiffness_matrix(), mdl.parameters))
+))
 
     n_z: int = field(default=5, init=False)
     _samples: dict = field(init=False, repr=False, default_factory=dict)
@@ -390,13 +400,15 @@ class AdaptiveCTCRC:
         return {"u": np.array(u), "z_dot": np.array(z_dot), **more}
 
     def _law(self, t: float, q: list[float], qd: list[float], z: list[float], lyapunov: bool,
-             full: bool) -> tuple[list[float], list[float], dict[str, Any]]:
+             full: bool, given: _TimeTerms | None = None) -> tuple[list[float], list[float], dict[str, Any]]:
         """(u, z', the other quantities of ``_solve`` if ``full``) at (t, q, q', z) given as floats.
 
         The order-0 values (q_ur, F, e, e_r, the rates p^' and the plant's q_k'') are formed in closed
         form from (q, q'): this is all that weak and numerical differentiation need, and it is the
         first fixed-point pass of the analytical derivatives (``_motor_reference_derivatives``).
-        All scalars are Python floats (numpy's per-call overhead would dominate)."""
+        All scalars are Python floats (numpy's per-call overhead would dominate). The body is arithmetic
+        only, so it runs unchanged on arrays of samples (``signals_batch``): then ``given`` carries what
+        depends on t alone (the desired motion, Lambda, the held derivatives) at every sample."""
         c = self._c
         p1, p2, p3, p4 = c.p1, c.p2, c.p3, c.p4
         b_s, b_e, b_u, k = c.b_s, c.b_e, c.b_u, c.k
@@ -410,8 +422,11 @@ class AdaptiveCTCRC:
 
         analytical = self.derivatives == "analytical"
         # rows: orders 0..4 of [q_sd, q_ed] (0..2 without the analytical derivatives)
-        jd = self.trajectory.joint_rows(t, _ORDER + 1 if analytical else 2)
-        Ls, Le = self.lambda_coefficients(t)
+        if given is None:
+            jd = self.trajectory.joint_rows(t, _ORDER + 1 if analytical else 2)
+            Ls, Le = self.lambda_coefficients(t)
+        else:
+            jd, Ls, Le = given.jd, given.Ls, given.Le
         # --- order 0 in closed form (the expressions of the jet pass below, at order 0) ---------------
         es0, es1, ee0, ee1 = jd[0][0] - q0, jd[1][0] - v0, jd[0][1] - q1, jd[1][1] - v1
         vs0, ve0 = jd[1][0] + Ls[0] * es0, jd[1][1] + Le[0] * ee0  # q_r' (2.4)
@@ -449,7 +464,7 @@ class AdaptiveCTCRC:
             q_ur_dd = weak_output(zl[6], q_ur_d, a)
             w_dot = [weak_rate(zl[5], q_ur, a), weak_rate(zl[6], q_ur_d, a)]
         else:  # numerical: held from the last sample instant
-            q_ur_d, q_ur_dd = self._held(t)
+            q_ur_d, q_ur_dd = self._held(t) if given is None else given.held
         e_ru = q_ur_d - v2
         u_u = ph[3] * q_ur_dd + b_u * v2 + k * (q_ur - q_er) + kr_u * e_ru  # (2.33), motor row
         p_dot = [0.0, 0.0, 0.0, 0.0]
@@ -466,12 +481,14 @@ class AdaptiveCTCRC:
                "q_ur_ddot": q_ur_dd, "e_s": es0, "e_e": ee0, "ed_s": es1, "ed_e": ee1,
                "e_rs": ers0, "e_re": ere0, "e_ru": e_ru, "q_er": q_er, "p_hat": np.array(ph),
                "lambda_s": Ls[0]}
-        if lyapunov:
-            e_r = np.array([ers0, ere0, e_ru])
-            eps = np.array([0.0, q_er - q1, q_ur - q2])
-            V = 0.5 * e_r @ self.model.mass_matrix(np.array(q)) @ e_r + 0.5 * eps @ c.stiffness @ eps
+        if lyapunov:  # (2.12): e_r^T M(q) e_r / 2 + eps^T K eps / 2 (+ p~^T Gamma^-1 p~ / 2), (A.5), (A.8)
+            m_ee = p1 * q0 * q0 - 2.0 * p2 * q0 + p3
+            d_eps = (q_er - q1) - (q_ur - q2)  # eps = [0, q_er - q_e, q_ur - q_u], K = k [[0,0,0],[0,1,-1],[0,-1,1]]
+            V = 0.5 * ((p1 * ers0 * ers0 + m_ee * ere0 * ere0) + p4 * e_ru * e_ru) + 0.5 * (k * d_eps * d_eps)
             if adapt:
-                V += 0.5 * float(((np.array(ph) - c.parameters) ** 2 / self._gam).sum())
+                d = [ph[0] - p1, ph[1] - p2, ph[2] - p3, ph[3] - p4]
+                V = V + 0.5 * (((d[0] * d[0] / c.g1 + d[1] * d[1] / c.g2) + d[2] * d[2] / c.g3)
+                               + d[3] * d[3] / c.g4)
             out["V"] = V
         return [u_s, u_u], z_dot, out
 
@@ -731,4 +748,34 @@ class AdaptiveCTCRC:
         ph = zl[1:5]
         sig.update({"p1_hat": ph[0], "p2_hat": ph[1], "p3_hat": ph[2], "p4_hat": ph[3],
                     "p34_hat": ph[2] + ph[3]})
+        return sig
+
+    def signals_batch(self, t: np.ndarray, q: np.ndarray, qd: np.ndarray,
+                      z: np.ndarray) -> dict[str, np.ndarray]:
+        """``signals`` at every sample in one pass of ``_law`` on arrays (the same operations in the same
+        order, hence the same floats: tested); what depends on t alone is formed sample by sample. The
+        jet route of ``passes != 3`` takes the samples one by one."""
+        t = np.asarray(t, dtype=float)
+        if self.derivatives == "analytical" and self.passes != 3:
+            rows = [self.signals(ti, qi, vi, zi) for ti, qi, vi, zi in zip(t, q, qd, z)]
+            return {key: np.array([r[key] for r in rows], dtype=float) for key in (rows[0] if rows else ())}
+        order = _ORDER + 1 if self.derivatives == "analytical" else 2
+        per = [self.trajectory.joint_rows(ti, order) for ti in t.tolist()]
+        jd = [[np.array([r[i][j] for r in per], dtype=float) for j in range(2)] for i in range(order + 1)]
+        lam = [self.lambda_coefficients(ti) for ti in t.tolist()]
+        Ls = tuple(np.array([c[0][i] for c in lam], dtype=float) for i in range(4))
+        Le = tuple(np.array([c[1][i] for c in lam], dtype=float) for i in range(4))
+        held = (np.zeros(t.size), np.zeros(t.size))
+        if self.derivatives == "numerical":
+            pairs = [self._held(ti) for ti in t.tolist()]
+            held = (np.array([p[0] for p in pairs], dtype=float), np.array([p[1] for p in pairs], dtype=float))
+        Z = np.asarray(z, dtype=float)
+        zl = [Z[:, i] for i in range(Z.shape[1])]
+        Q, QD = np.asarray(q, dtype=float), np.asarray(qd, dtype=float)
+        out = self._law(t, [Q[:, i] for i in range(3)], [QD[:, i] for i in range(3)], zl, True, True,
+                        _TimeTerms(jd, Ls, Le, held))[2]
+        sig = {key: np.broadcast_to(np.asarray(out[key], dtype=float), t.shape).copy() for key in _SIGNALS}
+        ph = zl[1:5]
+        sig.update({"p1_hat": ph[0].copy(), "p2_hat": ph[1].copy(), "p3_hat": ph[2].copy(),
+                    "p4_hat": ph[3].copy(), "p34_hat": ph[2] + ph[3]})
         return sig

@@ -248,7 +248,7 @@ def test_fast_law_equals_the_previous_implementation(case):
                                      {"derivatives": "weak"}, {"lambda_schedule": "time_varying"}])
 def test_signals_are_the_solved_quantities_to_the_bit(options):
     """``signals`` (``_law`` on the floats of the arrays, the estimates read from z) logs exactly the
-    floats of ``_solve(..., lyapunov=True)``, V included, at random states."""
+    floats of ``_solve(..., lyapunov=True)``, V included, at random states; V equals the matrix form."""
     c = AdaptiveCTCRC(RTRobot(), Sinusoid(), **options)
     rng = np.random.default_rng(3)
     q0, qd0 = c.desired_state(0.2)
@@ -264,13 +264,14 @@ def test_signals_are_the_solved_quantities_to_the_bit(options):
         ph = out["p_hat"]
         assert [sig[f"p{i + 1}_hat"] for i in range(4)] == [float(v) for v in ph]
         assert sig["p34_hat"] == float(ph[2] + ph[3])
-        # V (2.12) as np.sum forms it (the law sums by the array's method: the same reduction)
+        # V (2.12) by a second route, the matrices of the model (the law writes the quadratic forms
+        # out, with M and K in closed form, so the sums differ at rounding)
         e_r = np.array([out["e_rs"], out["e_re"], out["e_ru"]])
         eps = np.array([0.0, out["q_er"] - q[1], out["q_ur"] - q[2]])
         V = 0.5 * e_r @ c.model.mass_matrix(q) @ e_r + 0.5 * eps @ c.model.stiffness_matrix() @ eps
         if c.adaptation != "none":
             V += 0.5 * float(np.sum((ph - c.model.parameters) ** 2 / np.asarray(c.Gamma, float)))
-        assert sig["V"] == V
+        np.testing.assert_allclose(sig["V"], V, rtol=1e-14, atol=0)
 
 
 @pytest.mark.parametrize("adaptation", ["direct", "composite"])
@@ -374,3 +375,32 @@ def test_numerical_samples_kept_in_time_order():
     assert c._times == [0.0, 0.01, 0.02, 0.03] == list(c._samples)
     c.initial_state(0.0, q0, qd0)
     assert c._times == [] and not c._samples
+
+
+@pytest.mark.parametrize("options", [{}, {"adaptation": "composite"}, {"adaptation": "none"},
+                                     {"derivatives": "weak"}, {"lambda_schedule": "time_varying"},
+                                     {"elastic_reference": "desired"}, {"passes": 4},
+                                     {"derivatives": "numerical", "numerical_method": "lagrange"},
+                                     {"derivatives": "numerical", "numerical_method": "filtered"}])
+def test_batched_signals_are_the_per_sample_signals_to_the_bit(options):
+    """``signals_batch`` runs ``_law`` once on arrays of samples: every signal is the float that
+    ``signals`` gives sample by sample (the same operations in the same order), at random states over
+    times that cross t_max of the time-varying Lambda, with samples held for numerical differentiation."""
+    c = AdaptiveCTCRC(RTRobot(), Sinusoid(), **options)
+    rng = np.random.default_rng(5)
+    q0, qd0 = c.desired_state(0.0)
+    z0 = c.initial_state(0.0, q0, qd0)
+    t = np.linspace(0.0, 1.5 * c.t_max, 61)
+    q = q0 + 0.1 * rng.standard_normal((t.size, 3))
+    qd = qd0 + 0.1 * rng.standard_normal((t.size, 3))
+    z = z0 + 0.5 * rng.standard_normal((t.size, z0.size))
+    if c.derivatives == "numerical":
+        for row in zip(t, q, qd, z):
+            c.sample(*row)
+    batch = c.signals_batch(t, q, qd, z)
+    rows = [c.signals(*row) for row in zip(t, q, qd, z)]
+    assert list(batch) == list(rows[0])
+    for key, column in batch.items():
+        assert column.shape == t.shape and column.dtype == np.float64, key
+        np.testing.assert_array_equal(column, [r[key] for r in rows], err_msg=key)
+    assert np.ptp(batch["lambda_s"]) > 0 or c.lambda_schedule == "constant"
