@@ -27,6 +27,7 @@ from typing import Any
 import numpy as np
 
 from repro.analysis.float_spline import FloatPPoly
+from repro.table_store import stored
 
 
 def inverse_kinematics(p: np.ndarray, L1: float, L2: float, elbow: int = 1) -> np.ndarray:
@@ -177,13 +178,21 @@ class QuasiStaticReference:
             raise ValueError(f"controller.dt_reference must be in (0, period / 8], got {self.dt!r}")
         n = max(int(np.ceil(period / self.dt)), 8)
         t = np.linspace(0.0, period, n + 1)
-        q_f = np.zeros((n + 1, 2))
-        guess, jac = np.zeros(2), None
-        for k, tk in enumerate(t[:-1]):
-            Q, Qd, Qdd = self.virtual(tk)
-            guess, jac = solve_quasi_static(self.model, Q, Qd, Qdd, guess, jac)
-            q_f[k] = guess
-        q_f[-1] = q_f[0]
+
+        def solve() -> np.ndarray:
+            q_f = np.zeros((n + 1, 2))
+            guess, jac = np.zeros(2), None
+            for k, tk in enumerate(t[:-1]):
+                Q, Qd, Qdd = self.virtual(tk)
+                guess, jac = solve_quasi_static(self.model, Q, Qd, Qdd, guess, jac)
+                q_f[k] = guess
+            q_f[-1] = q_f[0]
+            return q_f
+
+        # the same grid for the same (frozen dataclasses of floats, printed exactly) model and trajectory:
+        # from the command's table store when a plan or another worker has solved it (repro.table_store)
+        q_f = stored("quasi_static_reference", repr((self.model, self.trajectory, float(self.dt), self.elbow)),
+                     solve)
         object.__setattr__(self, "t_grid", t)
         object.__setattr__(self, "q_f_grid", q_f)
         from scipy.interpolate import CubicSpline  # on first use: it loads scipy.optimize (~0.2 s)

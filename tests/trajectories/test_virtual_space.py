@@ -124,3 +124,30 @@ def test_spline_on_floats_is_scipys_to_the_bit(reference: QuasiStaticReference) 
     times = np.concatenate([rng.uniform(0.0, period, 2000), reference.t_grid[:-1], [np.nextafter(period, 0.0)]])
     for tm in times.tolist():
         assert reference(tm, rates=False).q_f.tolist() == reference._spline(tm).tolist(), tm
+
+
+def test_quasi_static_grid_from_the_table_store_is_the_solved_one(model: TwoFlexibleLink, tmp_path,  # noqa: ANN001
+                                                                 monkeypatch: pytest.MonkeyPatch) -> None:
+    """The grid kept in a table store (as a command keeps it beside its cache) is the solved grid, bit for
+    bit, and is read without solving again; another model is another table."""
+    from repro.table_store import TABLES, TableStore
+    from repro.trajectories import virtual_space
+
+    solved = QuasiStaticReference(model, Triangle(), dt=0.02)
+    token = TABLES.set(TableStore.beside(tmp_path))
+    try:
+        written = QuasiStaticReference(model, Triangle(), dt=0.02)
+        (path,) = (tmp_path / "tables").rglob("*.npy")
+
+        def refuse(*args, **kwargs):  # noqa: ANN002, ANN003, ANN202
+            raise AssertionError("solved again")
+        monkeypatch.setattr(virtual_space, "solve_quasi_static", refuse)
+        read = QuasiStaticReference(model, Triangle(), dt=0.02)
+        with pytest.raises(AssertionError, match="solved again"):
+            QuasiStaticReference(TwoFlexibleLink(m_p=0.2), Triangle(), dt=0.02)
+    finally:
+        TABLES.reset(token)
+    for ref in (written, read):
+        assert ref.q_f_grid.tobytes() == solved.q_f_grid.tobytes()
+        assert ref.t_grid.tobytes() == solved.t_grid.tobytes()
+    assert path.stat().st_size > solved.q_f_grid.nbytes
