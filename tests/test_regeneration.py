@@ -11,17 +11,18 @@ measurements of the machine, not results, and are not compared; nor is the MPC's
 tolerance: it moves with any change of floating-point order in the LP data; tests/controllers/test_lpv_mpc.py bounds it).
 
 All of this holds on a processor with the committed results' CPU signature (``provenance.environment.cpu``,
-:func:`repro.report.cpu_signature`): numpy and OpenBLAS pick their kernels by the instruction set, and the
-kernels round differently. On another processor the figure ids, every status, every negative control's
-verdict, the data files' columns and lengths are still compared exactly and the claim values within
-CROSS_CPU_RTOL / CROSS_CPU_ATOL, but the series are not compared (a skip says so): measured between the
-machine the results were committed on (2026-12-18, its processor not recorded then) and an AVX-512 one
-(2026-12-24), the same versions of everything, tenbult1993's runs at
-the paper's own "tol." (1e-3, 1e-4) and under LSODA differ by up to 42 % of a column's size at the
-spikes of e_ru and 17 % in p4_hat (the step sizes follow the rounding, and the trajectories the step
-sizes, to the integration's accuracy), raouf2013's by up to 1e-4 of a column's size (its tracking errors, near their zero crossings);
-claim values by up to 1.3e-3 relative (tenbult1993's fig6_p4_not_identified) and 1.5e-8 absolute
-(raouf2013's solver_independent, the difference of two integrations); no status moved.
+:func:`repro.report.cpu_signature`): numpy, OpenBLAS and the C library pick their kernels by the
+instruction set, and the kernels round differently. On another processor the figure ids, every status,
+every negative control's verdict, the data files' columns and lengths are still compared exactly and the
+claim values within CROSS_CPU_RTOL / CROSS_CPU_ATOL, but the series are not compared (a skip says so).
+Measured between the machine the results were committed on (2026-12-18, its processor not recorded then)
+and an AVX-512 one (2026-12-24), the same versions of everything: tenbult1993's runs at the paper's own
+"tol." (1e-3, 1e-4) and under LSODA differ by up to 42 % of a column's size at the spikes of e_ru and
+17 % in p4_hat (the step sizes follow the rounding, and the trajectories the step sizes, to the
+integration's accuracy: a 10,000x tighter integration moves them as much), raouf2013's by up to 1e-4 of a
+column's size (its tracking errors, near their zero crossings); claim values by up to 1.3e-3 relative
+(tenbult1993's fig6_p4_not_identified) and 1.5e-8 absolute (raouf2013's solver_independent, the
+difference of two integrations); no status moved.
 """
 
 from __future__ import annotations

@@ -332,8 +332,7 @@ class AdaptiveCTCRC:
             *(float(v) for v in mdl.parameters), float(mdl.b_s), float(mdl.b_e), float(mdl.b_u),
             float(mdl.k), *(float(v) for v in self._kr), *(float(v) for v in self._gam),
             self.adaptation != "none", self.adaptation == "composite", self.elastic_reference == "integral",
-            ((float(lam[0]), 0.0, 0.0, 0.0), (float(lam[1]), 0.0, 0.0, 0.0)),
-))
+            ((float(lam[0]), 0.0, 0.0, 0.0), (float(lam[1]), 0.0, 0.0, 0.0))))
 
     n_z: int = field(default=5, init=False)
     _samples: dict = field(init=False, repr=False, default_factory=dict)
@@ -482,8 +481,8 @@ class AdaptiveCTCRC:
                "e_rs": ers0, "e_re": ere0, "e_ru": e_ru, "q_er": q_er, "p_hat": np.array(ph),
                "lambda_s": Ls[0]}
         if lyapunov:  # (2.12): e_r^T M(q) e_r / 2 + eps^T K eps / 2 (+ p~^T Gamma^-1 p~ / 2), (A.5), (A.8)
-            m_ee = p1 * q0 * q0 - 2.0 * p2 * q0 + p3
-            d_eps = (q_er - q1) - (q_ur - q2)  # eps = [0, q_er - q_e, q_ur - q_u], K = k [[0,0,0],[0,1,-1],[0,-1,1]]
+            m_ee = p1 * q0 * q0 - 2.0 * p2 * q0 + p3  # M = diag(p1, m_ee, p4)
+            d_eps = (q_er - q1) - (q_ur - q2)  # eps = [0, q_er - q_e, q_ur - q_u], eps^T K eps = k d_eps^2
             V = 0.5 * ((p1 * ers0 * ers0 + m_ee * ere0 * ere0) + p4 * e_ru * e_ru) + 0.5 * (k * d_eps * d_eps)
             if adapt:
                 d = [ph[0] - p1, ph[1] - p2, ph[2] - p3, ph[3] - p4]
