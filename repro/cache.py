@@ -2,8 +2,10 @@
 
 An experiment's Result is stored under a key made from (1) its fully resolved configuration in
 canonical JSON, output locations and the paper's figure declarations left out, (2) the source of the
-``repro`` package, and (3) the versions of Python and of the numerical dependencies. Nothing else
-influences a Result, so an unchanged key means an unchanged Result; any change of one part is a miss.
+``repro`` package, and (3) the processor's signature (:func:`cpu_signature`: numpy, OpenBLAS and the C
+library pick their kernels by its instruction set, and the kernels round differently) and the versions of
+Python and of the numerical dependencies. Nothing else influences a Result, so an unchanged key means an
+unchanged Result, to the last bit; any change of one part is a miss.
 An index remembers the parts of the last key per experiment, so that a miss can say what changed.
 Every entry carries a manifest of its files' sha256 digests, checked on read: a truncated, altered or
 planted file is a miss ("cache entry corrupt: ...: recomputed"). Entries are written atomically, and a
@@ -16,6 +18,7 @@ import errno
 import hashlib
 import json
 import os
+import platform
 import secrets
 import shutil
 import sys
@@ -52,20 +55,48 @@ def code_digest() -> str:
 
 
 def dependency_versions() -> dict[str, str]:
-    """Versions of Python and the numerical dependencies (a fresh copy of what a process reads once:
-    reading a package's metadata costs ~2 ms, and every content address needs all of them)."""
+    """The processor's signature and the versions of Python and the numerical dependencies (a fresh copy
+    of what a process reads once: reading a package's metadata costs ~2 ms, and every content address
+    needs all of them)."""
     return dict(_dependency_versions())
 
 
 @lru_cache(maxsize=1)
 def _dependency_versions() -> tuple[tuple[str, str], ...]:
-    versions = [("python", sys.version.split()[0])]
+    versions = [("cpu", cpu_signature()), ("python", sys.version.split()[0])]
     for pkg in _DEPENDENCIES:
         try:
             versions.append((pkg, metadata.version(pkg)))
         except metadata.PackageNotFoundError:
             versions.append((pkg, "absent"))
     return tuple(versions)
+
+
+#: the instruction-set extensions that decide which kernels numpy and OpenBLAS run (x86-64-v3: AVX2 and
+#: FMA; x86-64-v4: the AVX-512 base set), hence the rounding of their reductions and products
+_KERNEL_FLAGS = ("avx2", "fma", "avx512f", "avx512cd", "avx512bw", "avx512dq", "avx512vl", "avx512_vnni",
+                 "avx512ifma", "avx512_vbmi2", "avx512_bitalg")
+
+
+def cpu_signature(cpuinfo: Path = Path("/proc/cpuinfo")) -> str:
+    """The processor as the numerical kernels see it: vendor, model, family and the instruction-set
+    extensions of ``_KERNEL_FLAGS`` it has (from /proc/cpuinfo; ``platform.machine()`` elsewhere). Two
+    machines with the same signature run the same kernels; between others, results differ at rounding
+    and, where a run amplifies rounding, more (tests/test_regeneration.py measures how much)."""
+    try:
+        text = cpuinfo.read_text()
+    except OSError:
+        return platform.machine() or "unknown"
+    fields: dict[str, str] = {}
+    for line in text.splitlines():
+        if not line.strip():
+            break  # the first processor's block
+        name, _, value = line.partition(":")
+        fields[name.strip()] = value.strip()
+    flags = set(fields.get("flags", "").split())
+    have = " ".join(f for f in _KERNEL_FLAGS if f in flags) or "no avx2"
+    return (f"{fields.get('model name', platform.machine() or 'unknown')} (family {fields.get('cpu family', '?')}, "
+            f"model {fields.get('model', '?')}): {have}")
 
 
 @lru_cache(maxsize=1)

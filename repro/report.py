@@ -88,36 +88,8 @@ def git_commit() -> str:
 
 
 def environment() -> dict[str, str]:
-    """Python, the platform, the processor and the versions of the numerical dependencies."""
-    return {"platform": platform.platform(), "cpu": cpu_signature(), **dependency_versions(),
-            "matplotlib": _version("matplotlib")}
-
-
-#: the instruction-set extensions that decide which kernels numpy and OpenBLAS run (x86-64-v3: AVX2 and
-#: FMA; x86-64-v4: the AVX-512 base set), hence the rounding of their reductions and products
-_KERNEL_FLAGS = ("avx2", "fma", "avx512f", "avx512cd", "avx512bw", "avx512dq", "avx512vl", "avx512_vnni",
-                 "avx512ifma", "avx512_vbmi2", "avx512_bitalg")
-
-
-def cpu_signature(cpuinfo: Path = Path("/proc/cpuinfo")) -> str:
-    """The processor as the numerical kernels see it: vendor, model, family and the instruction-set
-    extensions of ``_KERNEL_FLAGS`` it has (from /proc/cpuinfo; ``platform.machine()`` elsewhere). Two
-    machines with the same signature run the same kernels; between others, results differ at rounding
-    and, where a run amplifies rounding, more (tests/test_regeneration.py)."""
-    try:
-        text = cpuinfo.read_text()
-    except OSError:
-        return platform.machine() or "unknown"
-    fields: dict[str, str] = {}
-    for line in text.splitlines():
-        if not line.strip():
-            break  # the first processor's block
-        name, _, value = line.partition(":")
-        fields[name.strip()] = value.strip()
-    flags = set(fields.get("flags", "").split())
-    have = " ".join(f for f in _KERNEL_FLAGS if f in flags) or "no avx2"
-    return (f"{fields.get('model name', platform.machine() or 'unknown')} (family {fields.get('cpu family', '?')}, "
-            f"model {fields.get('model', '?')}): {have}")
+    """The platform, the processor, Python and the versions of the numerical dependencies."""
+    return {"platform": platform.platform(), **dependency_versions(), "matplotlib": _version("matplotlib")}
 
 
 def _version(package: str) -> str:

@@ -7,7 +7,7 @@ from pathlib import Path
 import pandas as pd
 from pandas.testing import assert_frame_equal
 
-from repro.cache import CacheKey, ResultCache, canonical, code_digest
+from repro.cache import CacheKey, ResultCache, canonical, code_digest, cpu_signature, dependency_versions
 from repro.results import Result
 
 CONFIG = {"model": {"k": 0.46, "w": [30.0, 9.0, 20.0]}, "integrator": {"dt": 0.01}}
@@ -103,3 +103,30 @@ def test_index_records_are_written_in_batches_and_merged_with_other_writers(tmp_
     c = ResultCache(tmp_path)
     c.put("p/fig5", CacheKey.of("fig5", CONFIG, VERSIONS, code="c1"), result())
     assert set(json.loads((tmp_path / "index.json").read_text())) == {"p/fig3", "p/fig4", "p/fig5"}
+
+
+def test_cpu_signature_names_the_model_and_the_kernel_extensions(tmp_path: Path) -> None:
+    """The first processor's model, family and those of its flags that decide the numerical kernels, in a
+    fixed order; elsewhere (no /proc/cpuinfo) the machine name."""
+    info = tmp_path / "cpuinfo"
+    info.write_text("processor\t: 0\nvendor_id\t: AuthenticAMD\ncpu family\t: 25\nmodel\t\t: 1\n"
+                    "model name\t: AMD EPYC 7B13\nflags\t\t: fpu sse2 fma avx2 sha_ni\n\n"
+                    "processor\t: 1\nmodel name\t: other\nflags\t\t: avx512f\n")
+    assert cpu_signature(info) == "AMD EPYC 7B13 (family 25, model 1): avx2 fma"
+    info.write_text("processor\t: 0\nmodel name\t: X\ncpu family\t: 6\nmodel\t: 85\n"
+                    "flags\t: avx512vl avx512f fma avx2 avx512bw avx512dq avx512cd\n")
+    assert cpu_signature(info) == "X (family 6, model 85): avx2 fma avx512f avx512cd avx512bw avx512dq avx512vl"
+    info.write_text("processor\t: 0\nmodel name\t: old\nflags\t: sse2\n")
+    assert cpu_signature(info).endswith(": no avx2")
+    assert cpu_signature(tmp_path / "missing")  # the machine name, never an error
+
+
+def test_the_processor_is_part_of_every_key() -> None:
+    """A Result computed on another processor is not this one's (the kernels round differently): the
+    signature is in the dependency part of every content address, first, as the provenance shows it."""
+    versions = dependency_versions()
+    assert list(versions)[0] == "cpu" and versions["cpu"] == cpu_signature()
+    cfg = {"a": 1.0}
+    other = {**versions, "cpu": "another processor (family 0, model 0): avx2 fma"}
+    assert CacheKey.of("e", cfg).value == CacheKey.of("e", cfg, versions).value
+    assert CacheKey.of("e", cfg).value != CacheKey.of("e", cfg, other).value

@@ -11,7 +11,7 @@ measurements of the machine, not results, and are not compared; nor is the MPC's
 tolerance: it moves with any change of floating-point order in the LP data; tests/controllers/test_lpv_mpc.py bounds it).
 
 All of this holds on a processor with the committed results' CPU signature (``provenance.environment.cpu``,
-:func:`repro.report.cpu_signature`): numpy, OpenBLAS and the C library pick their kernels by the
+:func:`repro.cache.cpu_signature`): numpy, OpenBLAS and the C library pick their kernels by the
 instruction set, and the kernels round differently. On another processor the figure ids, every status,
 every negative control's verdict, the data files' columns and lengths are still compared exactly and the
 claim values within CROSS_CPU_RTOL / CROSS_CPU_ATOL, but the series are not compared (a skip says so).
@@ -37,7 +37,7 @@ import numpy as np
 import pandas as pd
 import pytest
 
-from repro.report import cpu_signature
+from repro.cache import cpu_signature
 
 ROOT = Path(__file__).resolve().parents[1]
 PAPERS = sorted(p.stem for p in (ROOT / "conf" / "paper").glob("*.yaml") if p.stem != "all")

@@ -53,21 +53,3 @@ def test_a_report_closed_before_its_figures_leaves_the_folder_as_it_was(tmp_path
     steps.close()  # what repro.cli.run_all does on Ctrl-C or a failure before the figures are back
     assert _files(tmp_path / plan.key) == before
     assert [p.name for p in tmp_path.iterdir() if p.name.startswith(f".{plan.key}.new-")] == []
-
-
-def test_cpu_signature_names_the_model_and_the_kernel_extensions(tmp_path: Path) -> None:
-    """The first processor's model, family and those of its flags that decide the numerical kernels, in a
-    fixed order; elsewhere (no /proc/cpuinfo) the machine name."""
-    from repro.report import cpu_signature
-
-    info = tmp_path / "cpuinfo"
-    info.write_text("processor\t: 0\nvendor_id\t: AuthenticAMD\ncpu family\t: 25\nmodel\t\t: 1\n"
-                    "model name\t: AMD EPYC 7B13\nflags\t\t: fpu sse2 fma avx2 sha_ni\n\n"
-                    "processor\t: 1\nmodel name\t: other\nflags\t\t: avx512f\n")
-    assert cpu_signature(info) == "AMD EPYC 7B13 (family 25, model 1): avx2 fma"
-    info.write_text("processor\t: 0\nmodel name\t: X\ncpu family\t: 6\nmodel\t: 85\n"
-                    "flags\t: avx512vl avx512f fma avx2 avx512bw avx512dq avx512cd\n")
-    assert cpu_signature(info) == "X (family 6, model 85): avx2 fma avx512f avx512cd avx512bw avx512dq avx512vl"
-    info.write_text("processor\t: 0\nmodel name\t: old\nflags\t: sse2\n")
-    assert cpu_signature(info).endswith(": no avx2")
-    assert cpu_signature(tmp_path / "missing")  # the machine name, never an error
