@@ -60,6 +60,8 @@ class Regenerated:
     key: str
     committed_dir: Path
     rerun_dir: Path
+    #: data file name -> (committed, rerun) frames, read once for the tests below
+    frames: dict[str, tuple[pd.DataFrame, pd.DataFrame]]
 
     def metrics(self) -> tuple[dict, dict]:
         """(committed, rerun) metrics.json."""
@@ -79,7 +81,10 @@ def regenerated(request: pytest.FixtureRequest, tmp_path_factory: pytest.TempPat
     out = subprocess.run([sys.executable, "-m", "repro.cli", f"paper={key}", f"results_dir={out_dir}",
                           "cache=false"], cwd=ROOT, capture_output=True, text=True, timeout=1800)
     assert out.returncode in (0, 1), out.stderr[-4000:]
-    return Regenerated(key, ROOT / "results" / key, out_dir / key)
+    committed_dir, rerun_dir = ROOT / "results" / key, out_dir / key
+    frames = {p.name: (pd.read_csv(p), pd.read_csv(rerun_dir / "data" / p.name))
+              for p in sorted((committed_dir / "data").glob("*.csv.gz")) if (rerun_dir / "data" / p.name).exists()}
+    return Regenerated(key, committed_dir, rerun_dir, frames)
 
 
 @pytest.mark.slow
@@ -98,8 +103,7 @@ def test_paper_regenerates_as_committed(regenerated: Regenerated) -> None:
     names = sorted(p.name for p in (regenerated.committed_dir / "data").glob("*.csv.gz"))
     assert names == sorted(p.name for p in (regenerated.rerun_dir / "data").glob("*.csv.gz"))
     for name in names:
-        old = pd.read_csv(regenerated.committed_dir / "data" / name)
-        new = pd.read_csv(regenerated.rerun_dir / "data" / name)
+        old, new = regenerated.frames[name]
         assert list(new.columns) == list(old.columns), name
         assert len(new) == len(old), name
 
@@ -124,13 +128,12 @@ def test_data_regenerate(regenerated: Regenerated) -> None:
         pytest.skip(f"{regenerated.key}: committed on '{regenerated.committed_cpu()}', running on "
                     f"'{cpu_signature()}': the kernels round differently, and series at the paper's tolerances "
                     "follow the rounding (statuses and claim values are compared)")
-    for path in sorted((regenerated.committed_dir / "data").glob("*.csv.gz")):
-        old = pd.read_csv(path)
-        new = pd.read_csv(regenerated.rerun_dir / "data" / path.name)
+    assert regenerated.frames, regenerated.key
+    for name, (old, new) in regenerated.frames.items():
         for col in old.columns:
             if any(t in col for t in TIMINGS):
                 continue
             a, b = old[col].to_numpy(dtype=float), new[col].to_numpy(dtype=float)
             scale = float(np.nanmax(np.abs(a))) if np.isfinite(a).any() else 1.0
             np.testing.assert_allclose(b, a, rtol=1e-4, atol=max(1e-6 * scale, 1e-12), equal_nan=True,
-                                       err_msg=f"{path.name}: {col}")
+                                       err_msg=f"{name}: {col}")
