@@ -116,6 +116,33 @@ def test_tenbult_seed_and_k_runs_are_grids() -> None:
     assert exps["fig16"].expect == "ok" and exps["fig16_seed3"].expect == "ok"  # bounded on the chosen trajectory
 
 
+def test_tenbult_integration_tolerance_alternatives_follow_each_experiment() -> None:
+    """The declared integration tolerance: ``atol_is_tol`` sets each adaptive experiment's atol to its own
+    rtol (an interpolation resolved per experiment: 1e-4 for fig4, 1e-3 for fig5), ``tight`` sets 1e-7 /
+    1e-9; the fixed-step RK4 experiments have no tolerance and keep their own runs; the copy's values
+    equal Hydra's compose of the merged overrides."""
+    from repro.plan import _Composer
+
+    plan = plan_of("paper=tenbult1993", "sensitivity=true")
+    tol = {"fig4": 1e-4, "fig5": 1e-3, "fig8": 1e-4, "fig9": 1e-3}
+    for name, rtol in tol.items():
+        loose = plan.runs[f"{name}@alt:integration_tolerance/atol_is_tol"].cfg["integrator"]
+        tight = plan.runs[f"{name}@alt:integration_tolerance/tight"].cfg["integrator"]
+        assert plan.runs[name].cfg["integrator"]["atol"] == 1e-6
+        assert (loose["rtol"], loose["atol"]) == (rtol, rtol), name
+        assert (tight["rtol"], tight["atol"]) == (1e-7, 1e-9), name
+    assert not [r for r in plan.runs if r.startswith(("fig14@", "fig15@", "fig16@"))
+                and "integration_tolerance" in r]
+    cplan = plan.judged["lagrange_fairly_bad"]  # a fig15 (RK4) claim: its alternative runs are its own
+    assert set(cplan.alternatives[("integration_tolerance", "tight")].values()) == set(cplan.runs.values())
+    composer = _Composer("tenbult1993", plan.experiments, [], 10**9)
+    more = ("integrator.atol=${integrator.rtol}",)
+    fast = OmegaConf.to_container(composer.compose("fig5", more), resolve=True)
+    full = OmegaConf.to_container(composer._compose("fig5", more), resolve=True)
+    full.pop("paper")
+    assert fast == full and fast["integrator"]["atol"] == 1e-3
+
+
 def test_partial_plan_judges_only_claims_whose_experiments_all_run() -> None:
     """experiment=fig3 judges the fig3 claims; a claim over fig5 and fig3 is left to the full run."""
     plan = plan_of("paper=veldpaus1996", "experiment=fig3")

@@ -123,6 +123,24 @@ paper:
         the natural reading. Seed 1 is the first; seeds 2-5 are run beside it (fig16_seed2..5).
       alternatives:
         per_5ms: [plant.noise_dt=0.005]
+    integration_tolerance:
+      text: >-
+        captions of figs. 1-13: "tol. = 1e-4" (1e-3 for the large initial errors of figs. 5, 7, 9, 13); the
+        integrator is not named. MATLAB's ode45 of the time accepts a step when its local error estimate,
+        in the infinity norm of the whole state, is at most tol max(||y||, 1): one absolute-type threshold,
+        not scipy's per-component rtol and atol.
+      reading: "rtol = tol., atol = 1e-6 (scipy's Dormand-Prince pair, or LSODA for the composite runs)"
+      why: >-
+        rtol is the caption's tol.; atol = 1e-6 keeps the small components (the errors late in a run, of
+        order 1e-4) resolved. Not chosen blind: the first pass saw that atol = tol. moves fig. 5's late
+        error and p^3 + p^4 (NOTES.md, "Integrator per experiment"), so the reading is declared here with
+        that alternative and with a 10,000x tighter integration, which says whether the integration's
+        error decides any verdict.
+      alternatives:
+        # atol equal to the experiment's own rtol (the interpolation is resolved per experiment; RK4 runs
+        # have no tolerance and are untouched)
+        atol_is_tol: ["integrator.atol=\\${integrator.rtol}"]
+        tight: [integrator.rtol=1.0e-7, integrator.atol=1.0e-9]
   experiments:
     # Bases (abstract: never run themselves). Continuous control with the adaptive pair over the whole span
     # (hold=false), reporting every 20 ms, atol 1e-6; tol. 1e-4 for the runs without initial errors, 1e-3 for

@@ -64,7 +64,7 @@
   unit: "-"
   tolerance: {range: [0.1, null]}
   source: sec. 3.2.1, figs. 6 and 7
-  note: "relative error of p^4 over the last 10 s of the k = 1e4 run with large initial errors (fig. 7, 50 s), where p^1, p^2 (2.8, 2.7 vs 3) and p^3 + p^4 (19.4 vs 20) are identified, so p^4 alone is not (was: on fig. 6 at 20 s, where p^1..p^3 are not identified either, a hollow pass). >= 10 % counts as not identified; the control k = 10 (fig. 5) identifies p^4 to 8 %"
+  note: "relative error of p^4 over the last 10 s of the k = 1e4 run with large initial errors (fig. 7, 50 s), where p^1, p^2 (2.8, 2.7 vs 3) and p^3 + p^4 (19.4 vs 20) are identified, so p^4 alone is not (was: on fig. 6 at 20 s, where p^1..p^3 are not identified either, a hollow pass). >= 10 % counts as not identified; the control k = 10 (fig. 5) identifies p^4 to 8 %. Depends on the integration tolerance: with atol = tol. (the absolute-type threshold nearer the paper's integrator) p^4 ends within 2.3 % of p4 and the claim fails; 10,000x tighter it holds (0.31; NOTES.md, \"The integration tolerance declared\")"
   controls:
     - id: k_10
       overrides: [model.k=10.0]
