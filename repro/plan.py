@@ -24,7 +24,7 @@ import tempfile
 from dataclasses import dataclass, field
 from functools import cached_property
 from pathlib import Path
-from typing import Any, Iterable, Mapping
+from typing import Any, Iterable, Mapping, Sequence
 
 from hydra import compose
 from hydra.core.override_parser.overrides_parser import OverridesParser
@@ -445,15 +445,50 @@ def load_assumptions(paper: DictConfig) -> list[Assumption]:
     return out
 
 
+@dataclass(frozen=True)
+class IntegrationCheck:
+    """``paper.integration_check``: one alternative of a declared assumption (a more accurate integration)
+    whose overrides every other alternative reading is also run under. A cell of the sensitivity matrix
+    whose status differs between the two integrations is decided by the integration, not by the reading."""
+
+    assumption: str
+    alternative: str
+    overrides: tuple[str, ...]
+
+    @property
+    def id(self) -> str:
+        """"<assumption>/<alternative>"."""
+        return f"{self.assumption}/{self.alternative}"
+
+
+def load_integration_check(paper: DictConfig, assumptions: Sequence[Assumption]) -> IntegrationCheck | None:
+    """The paper's ``paper.integration_check`` (None when it declares none), checked against its
+    assumptions."""
+    named = paper.get("integration_check")
+    if named is None:
+        return None
+    where = "paper.integration_check"
+    aid, _, alt = str(named).partition("/")
+    for a in assumptions:
+        if a.id == aid:
+            for alt_id, overrides in a.alternatives:
+                if alt_id == alt:
+                    return IntegrationCheck(aid, alt, overrides)
+    known = [f"{a.id}/{alt_id}" for a in assumptions for alt_id, _ in a.alternatives]
+    raise UserError(f"{where}: {named!r} is not an alternative of a declared assumption; one of {known}")
+
+
 # --- the plan ---------------------------------------------------------------------------------------------
 @dataclass(frozen=True)
 class ClaimPlan:
-    """How one claim is judged: its runs, and the runs of each control and each alternative reading."""
+    """How one claim is judged: its runs, and the runs of each control and each alternative reading
+    (and of each alternative under the paper's integration check, when it declares one)."""
 
     claim: Claim
     runs: dict[str, str]  # experiment -> run id
     controls: dict[str, dict[str, str]] = field(default_factory=dict)  # control id -> experiment -> run
     alternatives: dict[tuple[str, str], dict[str, str]] = field(default_factory=dict)  # (a, alt) -> ...
+    checked: dict[tuple[str, str], dict[str, str]] = field(default_factory=dict)  # (a, alt) -> ... checked
 
 
 @dataclass(frozen=True)
@@ -474,6 +509,7 @@ class Plan:
     assumptions: tuple[Assumption, ...]
     sensitivity: bool
     partial: bool
+    integration_check: IntegrationCheck | None = None
 
     def __getstate__(self) -> dict[str, Any]:
         """For a plan made in a worker process (``paper=all``): the paper node as plain data (the
@@ -494,6 +530,25 @@ class Plan:
     def lookup_only(self) -> list[Run]:
         """The runs taken from the cache when there, never computed (alternatives without sensitivity)."""
         return [r for r in self.runs.values() if not self.sensitivity and r.role == "alternative"]
+
+
+def _checked_run(composer: "_Composer", runs: dict[str, Run], check: IntegrationCheck, name: str,
+                 alt_run: str, alt_overrides: tuple[str, ...], where: str, sensitivity: bool) -> str:
+    """The run of experiment ``name`` under an alternative (``alt_overrides``; none when the alternative
+    does not touch it, whose run is then ``alt_run`` = ``name``) and the integration check: the check's
+    own alternative run when the reading does not touch it, the alternative's run when the check does not
+    (an integrator without the check's keys, such as a fixed step)."""
+    run_id = f"{name}@alt:{alt_run.partition('@alt:')[2]}+{check.id}" if alt_overrides else f"{name}@alt:{check.id}"
+    try:
+        run = composer.run(run_id, name, alt_overrides + check.overrides, "alternative", where)
+    except UserError:
+        return alt_run  # the check is about a part this experiment does not have
+    if run.cache_key().config == runs[alt_run].cache_key().config:
+        return alt_run
+    if sensitivity:
+        composer.declare(run, where)
+    runs.setdefault(run.id, run)
+    return run.id
 
 
 def _claims_path(key: str) -> Path:
@@ -524,6 +579,7 @@ def make_plan(cfg: DictConfig, task_overrides: Iterable[str]) -> Plan:
     except (OSError, ValueError) as exc:
         raise UserError(f"papers/{key}/claims.yaml: {exc}") from None
     assumptions = load_assumptions(paper)
+    check = load_integration_check(paper, assumptions)
     judged: dict[str, ClaimPlan] = {}
     applied: set[tuple[str, str]] = set()  # the alternatives that compose for some claim's experiment
     for claim in claims:
@@ -591,6 +647,11 @@ def make_plan(cfg: DictConfig, task_overrides: Iterable[str]) -> Plan:
                     runs.setdefault(run.id, run)
                     mapping[name] = run.id
                 cplan.alternatives[(assumption.id, alt)] = mapping
+                if check is not None and assumption.id != check.assumption:
+                    cplan.checked[(assumption.id, alt)] = {
+                        name: _checked_run(composer, runs, check, name, mapping[name],
+                                           overrides if mapping[name] != name else (), awhere, cfg.sensitivity)
+                        for name in names}
         judged[claim.id] = cplan
 
     if cfg.experiment is None:
@@ -631,4 +692,4 @@ def make_plan(cfg: DictConfig, task_overrides: Iterable[str]) -> Plan:
         figures[fid] = spec
     composer.save()
     return Plan(key, paper, experiments, grids, tuple(selected), runs, declared, tuple(claims), judged,
-                figures, reads, tuple(assumptions), bool(cfg.sensitivity), cfg.experiment is not None)
+                figures, reads, tuple(assumptions), bool(cfg.sensitivity), cfg.experiment is not None, check)

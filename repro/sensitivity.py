@@ -16,8 +16,10 @@ from repro.cache import canonical, code_digest
 from repro.figure_store import FigureStore
 from repro.plan import Plan
 from repro.plotting import pyplot, write_png
+from repro.verdicts import settled
 
 _CODE = {"pass": 2, "fail": 0, "not run": 1}
+_DECIDED = 3  # a cell whose status the paper's integration check does not confirm
 
 
 def _colormap(colours: list[str]) -> Any:
@@ -48,6 +50,12 @@ def write_sensitivity(plan: Plan, claims: Mapping[str, Mapping[str, Any]], folde
              "is the status and value under that reading; **bold** marks a status that differs from the "
              "reading used. A failing claim that no column turns into a pass is a robust disagreement with "
              "the paper; one that some column rescues depends on that assumption.", ""]
+    check = plan.integration_check
+    if check is not None:
+        lines += [f"Every cell is also run under `{check.id}` (the paper's integration check: "
+                  f"{', '.join(f'`{o}`' for o in check.overrides)}). A cell marked **decided by the integration** "
+                  "has another status there (given after it): that status is decided by the integration's error, "
+                  "not by the reading, and it is left out of the claim's \"depends on\" and \"rescued by\".", ""]
     if not plan.sensitivity:
         lines += ["This file was written by a run without `sensitivity=true`: cells whose runs were not in "
                   "the cache are \"not evaluated\".", ""]
@@ -65,8 +73,12 @@ def write_sensitivity(plan: Plan, claims: Mapping[str, Mapping[str, Any]], folde
                 continue
             evaluated = True
             text = f"{alt['status']} ({_fmt(alt['value'])})"
-            cells.append(f"**{text}**" if alt["status"] != e["status"] else text)
-            matrix[i, j] = _CODE.get(alt["status"], 1)
+            text = f"**{text}**" if alt["status"] != e["status"] else text
+            if not settled(alt):
+                again = alt["integration_check"]
+                text += f"; **decided by the integration**: {again['status']} ({_fmt(again['value'])})"
+            cells.append(text)
+            matrix[i, j] = _CODE.get(alt["status"], 1) if settled(alt) else _DECIDED
         lines.append(f"| `{cid}` | {e['status']} ({_fmt(e.get('value'))}) | " + " | ".join(cells) + " |")
     if not evaluated:
         lines += ["", "No cell was evaluated, so `figures/sensitivity.png` is not drawn."]
@@ -77,7 +89,7 @@ def write_sensitivity(plan: Plan, claims: Mapping[str, Mapping[str, Any]], folde
         # all-grey matrix would say nothing, and it cost ~0.3 s of every such run (every sweep job)
         dest.unlink(missing_ok=True)
         return
-    flips = [[(claims[cid].get("alternatives") or {}).get(col, {}).get("status") for col in cols] for cid in rows]
+    flips = [[_cell_status((claims[cid].get("alternatives") or {}).get(col)) for col in cols] for cid in rows]
     key = hashlib.sha256(canonical({"rows": rows, "cols": cols, "matrix": matrix.tolist(), "flips": flips,
                                     "base": [claims[cid]["status"] for cid in rows],
                                     "code": code_digest()}).encode()).hexdigest()
@@ -87,18 +99,28 @@ def write_sensitivity(plan: Plan, claims: Mapping[str, Mapping[str, Any]], folde
     label = max(len(r) for r in rows)
     fig, ax = pyplot().subplots(figsize=(2.5 + 0.08 * label + 0.5 * len(cols),
                                     2.4 + 0.26 * len(rows) + 0.07 * max(len(c) for c in cols)))
-    ax.imshow(matrix, cmap=_colormap(["#d9534f", "#dddddd", "#5cb85c"]), vmin=0, vmax=2, aspect="auto")
+    ax.imshow(matrix, cmap=_colormap(["#d9534f", "#dddddd", "#5cb85c", "#f0ad4e"]), vmin=0, vmax=3,
+              aspect="auto")
     for i, cid in enumerate(rows):
         base = claims[cid]["status"]
         for j, col in enumerate(cols):
             alt = (claims[cid].get("alternatives") or {}).get(col)
-            if alt is not None and alt["status"] != base:
+            if alt is not None and alt["status"] != base and settled(alt):
                 ax.text(j, i, "flip", ha="center", va="center", fontsize=6)
     ax.set_xticks(range(len(cols)), cols, rotation=60, ha="right", fontsize=7)
     ax.set_yticks(range(len(rows)), rows, fontsize=7)
-    ax.set_title("claims under alternative readings (green pass, red fail, grey not evaluated)", fontsize=8)
+    decided = ", amber decided by the integration" if plan.integration_check is not None else ""
+    ax.set_title(f"claims under alternative readings (green pass, red fail, grey not evaluated{decided})",
+                 fontsize=8)
     fig.tight_layout()
     write_png(fig, dest, dpi=100)
     pyplot().close(fig)
     if figures is not None:
         figures.put(key, dest, [])
+
+
+def _cell_status(cell: Mapping[str, Any] | None) -> str | None:
+    """What a cell shows in the figure: its status, or "decided" (the integration check disagrees)."""
+    if cell is None:
+        return None
+    return cell["status"] if settled(cell) else "decided"

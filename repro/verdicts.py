@@ -62,15 +62,35 @@ def judge(cplan: ClaimPlan, results: Mapping[str, Result]) -> dict[str, Any]:
             missing = True
             continue
         judged = evaluate(claim, res)
-        flips[f"{aid}/{alt}"] = {"status": judged["status"], "value": judged["value"]}
+        cell: dict[str, Any] = {"status": judged["status"], "value": judged["value"]}
+        if (aid, alt) in cplan.checked:
+            checked = _results(cplan.checked[(aid, alt)], results)
+            if checked is None:
+                missing = True
+            else:
+                again = evaluate(claim, checked)
+                cell["integration_check"] = {"status": again["status"], "value": again["value"]}
+        flips[f"{aid}/{alt}"] = cell
     entry["alternatives"] = flips
-    flipped = sorted({k.split("/")[0] for k, v in flips.items() if v["status"] != entry["status"]})
+    # a cell is settled when the integration check (if any) gives it the same status; only settled cells
+    # say what a reading does to the claim, the others are decided by the integration
+    decided = sorted(k for k, v in flips.items() if not settled(v))
+    flipped = sorted({k.split("/")[0] for k, v in flips.items() if settled(v) and v["status"] != entry["status"]})
     entry["depends_on"] = NOT_EVALUATED if missing and not flipped else flipped
-    entry["depends_on_complete"] = not missing and bool(cplan.alternatives)  # robust needs alternatives
+    entry["integration_decided"] = decided
     entry["rescued_by"] = sorted(k for k, v in flips.items()
-                                 if entry["status"] == "fail" and v["status"] == "pass")
+                                 if entry["status"] == "fail" and v["status"] == "pass" and settled(v))
+    # robust needs alternatives, all evaluated, and none left to the integration that might rescue it
+    entry["depends_on_complete"] = not missing and bool(cplan.alternatives) and not decided
     entry["evaluated"] = True
     return entry
+
+
+def settled(cell: Mapping[str, Any]) -> bool:
+    """Whether an alternative's cell has the same status under the paper's integration check (True when
+    it has no check)."""
+    check = cell.get("integration_check")
+    return check is None or check["status"] == cell["status"]
 
 
 def not_reproducible(claim: Claim) -> dict[str, Any]:
@@ -78,7 +98,7 @@ def not_reproducible(claim: Claim) -> dict[str, Any]:
     entry = evaluate(claim, {})
     entry.update({"kind": claim.kind, "experiments": list(claim.experiments), "controls": {},
                   "control_values": {}, "weak": False, "alternatives": {}, "depends_on": [],
-                  "depends_on_complete": True, "rescued_by": [], "evaluated": True})
+                  "integration_decided": [], "depends_on_complete": True, "rescued_by": [], "evaluated": True})
     return entry
 
 
@@ -137,17 +157,22 @@ def counts(entries: Mapping[str, Mapping[str, Any]], n_assumptions: int) -> Coun
 
 def assumption_table(plan: Plan, entries: Mapping[str, Mapping[str, Any]]) -> dict[str, Any]:
     """metrics.json ``assumptions``: id -> {reading, alternatives: {alt -> claims whose status flips,
-    or "not evaluated"}}."""
+    or "not evaluated"}}; with an integration check, the flips are the settled ones and
+    ``integration_decided`` (alt -> claims whose cell the integration decides) is added."""
     out: dict[str, Any] = {}
+    judged = [(cid, e) for cid, e in entries.items() if e.get("evaluated", True) and cid in plan.judged]
     for a in plan.assumptions:
         alts: dict[str, Any] = {}
+        decided: dict[str, Any] = {}
         for alt, _ in a.alternatives:
             key = f"{a.id}/{alt}"
-            judged = [(cid, e) for cid, e in entries.items() if e.get("evaluated", True)
-                      and cid in plan.judged]
             if any(key not in e["alternatives"] for _, e in judged):
-                alts[alt] = NOT_EVALUATED
-            else:
-                alts[alt] = sorted(cid for cid, e in judged if e["alternatives"][key]["status"] != e["status"])
+                alts[alt] = decided[alt] = NOT_EVALUATED
+                continue
+            cells = [(cid, e["status"], e["alternatives"][key]) for cid, e in judged]
+            alts[alt] = sorted(cid for cid, base, v in cells if settled(v) and v["status"] != base)
+            decided[alt] = sorted(cid for cid, _, v in cells if not settled(v))
         out[a.id] = {"reading": a.reading, "alternatives": alts}
+        if plan.integration_check is not None and a.id != plan.integration_check.assumption:
+            out[a.id]["integration_decided"] = decided
     return out

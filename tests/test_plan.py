@@ -135,12 +135,30 @@ def test_tenbult_integration_tolerance_alternatives_follow_each_experiment() -> 
                 and "integration_tolerance" in r]
     cplan = plan.judged["lagrange_fairly_bad"]  # a fig15 (RK4) claim: its alternative runs are its own
     assert set(cplan.alternatives[("integration_tolerance", "tight")].values()) == set(cplan.runs.values())
+    assert plan.integration_check is not None and plan.integration_check.id == "integration_tolerance/tight"
+    # every other alternative is run under the check too: the reading's overrides, then the check's
+    cp = plan.judged["fig5_error_after_transient"]
+    run = plan.runs[cp.checked[("trajectory", "w2")]["fig5"]]
+    assert run.id == "fig5@alt:trajectory/w2+integration_tolerance/tight"
+    assert (run.cfg["integrator"]["rtol"], run.cfg["trajectory"]["w_s"]) == (1e-7, 2.0)
+    # a reading that leaves fig5 as it is (its Gamma is already 10): the check's own run of fig5
+    cp = plan.judged["fig5_p3_plus_p4"]
+    assert cp.alternatives[("composite_gain", "equal_gain_10")] == {"fig5": "fig5"}
+    assert cp.checked[("composite_gain", "equal_gain_10")] == {"fig5": "fig5@alt:integration_tolerance/tight"}
+    assert not [k for k in cp.checked if k[0] == "integration_tolerance"]  # the check's own assumption
+    assert cplan.checked[("trajectory", "w2")] == cplan.alternatives[("trajectory", "w2")]  # RK4: no tolerance
     composer = _Composer("tenbult1993", plan.experiments, [], 10**9)
     more = ("integrator.atol=${integrator.rtol}",)
     fast = OmegaConf.to_container(composer.compose("fig5", more), resolve=True)
     full = OmegaConf.to_container(composer._compose("fig5", more), resolve=True)
     full.pop("paper")
     assert fast == full and fast["integrator"]["atol"] == 1e-3
+
+
+def test_an_integration_check_must_name_a_declared_alternative() -> None:
+    with pytest.raises(UserError, match="paper.integration_check: 'integration_tolerance/loose'"):
+        plan_of("paper=tenbult1993", "paper.integration_check=integration_tolerance/loose")
+    assert plan_of("paper=veldpaus1996", "experiment=fig3").integration_check is None
 
 
 def test_partial_plan_judges_only_claims_whose_experiments_all_run() -> None:

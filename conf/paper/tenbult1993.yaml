@@ -23,6 +23,10 @@ paper:
     Tenbult, E. (1993). Adaptive Computed Torque Computed Reference Control of a flexible
     RT-manipulator: theoretical analysis, simulations and experiments. WFW report 93.178, Eindhoven
     University of Technology.
+  # Every alternative below is also run 10,000x tighter (the integration_tolerance/tight overrides): the runs
+  # of record keep the caption's "tol.", at which some cells of the matrix are decided by the integration's
+  # error (NOTES.md, "The integration tolerance declared"); such a cell is marked and not counted as a flip.
+  integration_check: integration_tolerance/tight
   # Unprinted or ambiguous inputs (DESIGN.md, "Assumptions"; issue 14). Each alternative is a set of
   # overrides applied on top of every experiment; NOTES.md ("Controls, kinds and assumptions") lists which
   # claims flip under which alternative.

@@ -104,6 +104,9 @@ class PaperConf:
     figures: dict[str, Any] = field(default_factory=dict)
     #: unprinted or ambiguous inputs (DESIGN.md, "Assumptions"): id -> {text, reading, why, alternatives}
     assumptions: dict[str, Any] = field(default_factory=dict)
+    #: "<assumption>/<alternative>": a more accurate integration under which every other alternative
+    #: reading is run too (a cell whose status differs between the two is decided by the integration)
+    integration_check: Optional[str] = None
 
 
 @dataclass
