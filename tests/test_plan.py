@@ -117,10 +117,10 @@ def test_tenbult_seed_and_k_runs_are_grids() -> None:
 
 
 def test_tenbult_integration_tolerance_alternatives_follow_each_experiment() -> None:
-    """The declared integration tolerance: ``atol_is_tol`` sets each adaptive experiment's atol to its own
-    rtol (an interpolation resolved per experiment: 1e-4 for fig4, 1e-3 for fig5), ``tight`` sets 1e-7 /
-    1e-9; the fixed-step RK4 experiments have no tolerance and keep their own runs; the copy's values
-    equal Hydra's compose of the merged overrides."""
+    """The declared integration tolerance: ``atol_is_tol`` sets each adaptive experiment's atol to null
+    (AdaptiveRK then takes its own rtol: 1e-4 for fig4, 1e-3 for fig5), ``tight`` sets 1e-7 / 1e-9; the
+    fixed-step RK4 experiments have no tolerance and keep their own runs; the copy's values equal Hydra's
+    compose of the merged overrides."""
     from repro.plan import _Composer
 
     plan = plan_of("paper=tenbult1993", "sensitivity=true")
@@ -129,7 +129,7 @@ def test_tenbult_integration_tolerance_alternatives_follow_each_experiment() -> 
         loose = plan.runs[f"{name}@alt:integration_tolerance/atol_is_tol"].cfg["integrator"]
         tight = plan.runs[f"{name}@alt:integration_tolerance/tight"].cfg["integrator"]
         assert plan.runs[name].cfg["integrator"]["atol"] == 1e-6
-        assert (loose["rtol"], loose["atol"]) == (rtol, rtol), name
+        assert (loose["rtol"], loose["atol"]) == (rtol, None), name
         assert (tight["rtol"], tight["atol"]) == (1e-7, 1e-9), name
     assert not [r for r in plan.runs if r.startswith(("fig14@", "fig15@", "fig16@"))
                 and "integration_tolerance" in r]
@@ -148,11 +148,27 @@ def test_tenbult_integration_tolerance_alternatives_follow_each_experiment() -> 
     assert not [k for k in cp.checked if k[0] == "integration_tolerance"]  # the check's own assumption
     assert cplan.checked[("trajectory", "w2")] == cplan.alternatives[("trajectory", "w2")]  # RK4: no tolerance
     composer = _Composer("tenbult1993", plan.experiments, [], 10**9)
-    more = ("integrator.atol=${integrator.rtol}",)
+    more = ("integrator.atol=null",)
     fast = OmegaConf.to_container(composer.compose("fig5", more), resolve=True)
     full = OmegaConf.to_container(composer._compose("fig5", more), resolve=True)
     full.pop("paper")
-    assert fast == full and fast["integrator"]["atol"] == 1e-3
+    assert fast == full and fast["integrator"]["atol"] is None
+
+
+def test_a_plan_from_resolved_plain_data_equals_one_from_the_composed_config() -> None:
+    """``paper=all`` plans each paper from its composed config kept as resolved plain data (the plan
+    memo's top config, and a plan sent back from a worker process): every run, every claim's alternative
+    and checked runs are the same as from Hydra's composed config (an override string holding an
+    interpolation would be resolved a second time there)."""
+    import json
+
+    task = ["paper=tenbult1993", "sensitivity=true"]
+    direct = plan_of(*task)
+    data = json.loads(json.dumps(OmegaConf.to_container(cfg(*task), resolve=True)))
+    via = make_plan(OmegaConf.create(data), task)
+    assert {k: r.cache_key() for k, r in via.runs.items()} == {k: r.cache_key() for k, r in direct.runs.items()}
+    for cid, cp in direct.judged.items():
+        assert via.judged[cid].alternatives == cp.alternatives and via.judged[cid].checked == cp.checked, cid
 
 
 def test_an_integration_check_must_name_a_declared_alternative() -> None:

@@ -141,9 +141,9 @@ paper:
         that alternative and with a 10,000x tighter integration, which says whether the integration's
         error decides any verdict.
       alternatives:
-        # atol equal to the experiment's own rtol (the interpolation is resolved per experiment; RK4 runs
-        # have no tolerance and are untouched)
-        atol_is_tol: ["integrator.atol=\\${integrator.rtol}"]
+        # atol equal to each experiment's own rtol (integrator.atol=null; the RK4 runs have no tolerance
+        # and are untouched)
+        atol_is_tol: [integrator.atol=null]
         tight: [integrator.rtol=1.0e-7, integrator.atol=1.0e-9]
   experiments:
     # Bases (abstract: never run themselves). Continuous control with the adaptive pair over the whole span

@@ -10,6 +10,7 @@ from __future__ import annotations
 
 import dataclasses
 import importlib
+import types
 import typing
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -34,6 +35,11 @@ def _schema_type(annotation: Any) -> Any:
         return list[inner]  # type: ignore[valid-type]
     if annotation in (int, float, str, bool):
         return annotation
+    args = typing.get_args(annotation)
+    if origin in (typing.Union, types.UnionType) and len(args) == 2 and type(None) in args:
+        inner = next(a for a in args if a is not type(None))
+        if inner in (int, float, str, bool):
+            return Optional[inner]  # a value or null (``float | None``)
     return Any
 
 

@@ -35,7 +35,7 @@ class AdaptiveRK:
     dt: float = 0.01  # [s] reporting interval = sample time
     method: str = "RK45"  # Dormand-Prince 5(4); "RK23", "DOP853"; stiff: "Radau", "BDF", "LSODA"
     rtol: float = 1e-8
-    atol: float = 1e-10
+    atol: float | None = 1e-10  # None: equal to rtol (one threshold, as a printed "tol." of one number)
     hold: bool = True
     bound: float = 1e6
 
@@ -45,8 +45,15 @@ class AdaptiveRK:
         if self.method not in _METHODS:
             raise ValueError(f"integrator.method must be one of {list(_METHODS)}, got {self.method!r}")
         for name in ("rtol", "atol", "bound"):
-            if not getattr(self, name) > 0:
-                raise ValueError(f"integrator.{name} must be > 0, got {getattr(self, name)!r}")
+            value = getattr(self, name)
+            if not (name == "atol" and value is None) and not value > 0:
+                raise ValueError(f"integrator.{name} must be > 0" + (" or null (= rtol)" if name == "atol" else "")
+                                 + f", got {value!r}")
+
+    @property
+    def absolute_tolerance(self) -> float:
+        """atol, or rtol when atol is None."""
+        return self.rtol if self.atol is None else self.atol
 
     def integrate(self, system: System, x0: np.ndarray, t0: float, t1: float,
                   progress: ProgressFn | None = None) -> Solution:
@@ -64,7 +71,8 @@ class AdaptiveRK:
                 break
             def f(tt: float, xx: np.ndarray, _u: np.ndarray = u) -> np.ndarray:
                 return system.dynamics(tt, xx, _u)
-            sol = solve_ivp(f, (t, times[k + 1]), x, method=self.method, rtol=self.rtol, atol=self.atol,
+            sol = solve_ivp(f, (t, times[k + 1]), x, method=self.method, rtol=self.rtol,
+                            atol=self.absolute_tolerance,
                             **self._jacobian(system))
             rec.n_evaluations += int(sol.nfev)
             if not sol.success:
@@ -101,7 +109,8 @@ class AdaptiveRK:
 
         leaves_bound.terminal = True  # type: ignore[attr-defined]
         sol = solve_ivp(f, (times[0], times[-1]), x0, method=self.method, rtol=self.rtol,
-                        atol=self.atol, t_eval=times, events=leaves_bound, **self._jacobian(system, True))
+                        atol=self.absolute_tolerance, t_eval=times, events=leaves_bound,
+                        **self._jacobian(system, True))
         rec.n_evaluations += int(sol.nfev)
         for k in range(sol.y.shape[1]):
             x = sol.y[:, k]

@@ -550,6 +550,24 @@ def test_bad_tolerance_raises(name: str) -> None:
         AdaptiveRK(0.1, **{name: 0.0})
 
 
+def test_rtol_none_is_refused() -> None:
+    """atol = None means atol = rtol (one threshold); rtol = None is refused."""
+    with pytest.raises((ValueError, TypeError)):
+        AdaptiveRK(0.1, rtol=None)  # type: ignore[arg-type]
+
+
+@pytest.mark.parametrize("hold", [True, False])
+@pytest.mark.parametrize("system, x0", PROBLEMS)
+def test_atol_none_is_atol_equal_to_rtol(system: Oscillator | CosScalar, x0: np.ndarray, hold: bool) -> None:
+    """AdaptiveRK(atol=None) integrates exactly as with atol = rtol (the same floats), and differently
+    from a looser atol (so the setting reaches the solver)."""
+    one = AdaptiveRK(0.1, rtol=1e-4, atol=None, hold=hold).integrate(system, x0, 0.0, 2.0)
+    same = AdaptiveRK(0.1, rtol=1e-4, atol=1e-4, hold=hold).integrate(system, x0, 0.0, 2.0)
+    loose = AdaptiveRK(0.1, rtol=1e-4, atol=1.0, hold=hold).integrate(system, x0, 0.0, 2.0)
+    np.testing.assert_array_equal(one.x, same.x)
+    assert one.n_evaluations == same.n_evaluations > loose.n_evaluations
+
+
 @pytest.mark.parametrize("kind", ALL_KINDS)
 @pytest.mark.parametrize("t1", [1.0, 0.5])
 def test_end_not_after_start_raises(kind: Callable[..., object], t1: float) -> None:
