@@ -314,7 +314,9 @@ def _depends_cell(e: Mapping[str, Any]) -> str:
         return f"- ({left})" if left else "-"
     text = ", ".join(dep)
     rescued = e.get("rescued_by") or []
-    notes = [f"passes under {', '.join(rescued)}"] * bool(rescued) + [left] * bool(left)
+    notes = [f"passes under {', '.join(rescued)}"] if rescued else []
+    if left:
+        notes.append(left)
     return text + (f" ({'; '.join(notes)})" if notes else "")
 
 
