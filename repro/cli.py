@@ -32,6 +32,7 @@ from omegaconf.errors import OmegaConfBaseException
 
 from repro import figure_jobs, report, table_store
 from repro.cache import ResultCache
+from repro.config.data import from_data
 from repro.config.schema import register
 from repro.errors import EXIT_BAD_INPUT, EXIT_INTERNAL, EXIT_INTERRUPTED, EXIT_OK, UserError, describe
 from repro.figure_store import FigureStore
@@ -188,7 +189,7 @@ def _paper_config(cache: bool, cache_dir: str, overrides: list[str]) -> DictConf
         data = OmegaConf.to_container(compose(config_name="config", overrides=o), resolve=True)
         assert isinstance(data, dict)
         return data
-    return OmegaConf.create(PlanMemo(Path(cache_dir)).top_config(overrides, composed))
+    return from_data(PlanMemo(Path(cache_dir)).top_config(overrides, composed))
 
 
 def _plan_of(job: tuple[str, bool, str, list[str], list[str]]) -> Plan:

@@ -34,6 +34,7 @@ from omegaconf.errors import OmegaConfBaseException
 
 from repro.cache import CacheKey, canonical, code_digest, dependencies_digest
 from repro.claims import Claim, load_claims
+from repro.config.data import from_data
 from repro.errors import UserError
 from repro.metrics import metric_inputs
 from repro.plan_memo import PlanMemo, memo_name
@@ -184,7 +185,7 @@ class Run:
     def cfg(self) -> DictConfig:
         """The config as an OmegaConf node, built on first use (a warm plan's runs are mostly never run;
         a worker process gets the plain data)."""
-        return OmegaConf.create(copy.deepcopy(dict(self.config)))
+        return from_data(dict(self.config))
 
     def resolved(self) -> dict[str, Any]:
         """The run's resolved config without the run keys, with the experiment's override list."""
@@ -519,7 +520,7 @@ class Plan:
         return state
 
     def __setstate__(self, state: dict[str, Any]) -> None:
-        self.__dict__.update({**state, "paper": OmegaConf.create(state["paper"])})
+        self.__dict__.update({**state, "paper": from_data(state["paper"])})
 
     @property
     def compute(self) -> list[Run]:

@@ -162,10 +162,12 @@ def test_a_plan_from_resolved_plain_data_equals_one_from_the_composed_config() -
     interpolation would be resolved a second time there)."""
     import json
 
+    from repro.config.data import from_data
+
     task = ["paper=tenbult1993", "sensitivity=true"]
     direct = plan_of(*task)
     data = json.loads(json.dumps(OmegaConf.to_container(cfg(*task), resolve=True)))
-    via = make_plan(OmegaConf.create(data), task)
+    via = make_plan(from_data(data), task)  # as repro.cli._paper_config makes it from the plan memo
     assert {k: r.cache_key() for k, r in via.runs.items()} == {k: r.cache_key() for k, r in direct.runs.items()}
     for cid, cp in direct.judged.items():
         assert via.judged[cid].alternatives == cp.alternatives and via.judged[cid].checked == cp.checked, cid
